@@ -31,6 +31,7 @@ nlohmann::json scheme_json(const SchemeConfig& s)
     j["negative_pressure"] = to_string(s.negative_pressure);
     j["sound_speed"] = s.sound_speed;
     j["acoustic_courant"] = s.acoustic_courant;
+    j["quasi_compressibility"] = s.quasi_compressibility;
     j["kk_beta"] = s.kk_beta;
     return j;
 }

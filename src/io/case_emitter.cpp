@@ -99,6 +99,9 @@ void write_scheme(Writer& w, const SchemeConfig& s)
     w.real("collision_distance", s.collision_distance);
     w.text("negative_pressure", to_string(s.negative_pressure));
     w.real("sound_speed", s.sound_speed);
+    w.real("acoustic_courant", s.acoustic_courant);
+    w.boolean("quasi_compressibility", s.quasi_compressibility);
+    w.real("kk_beta", s.kk_beta);
     w.end_map();
 }
 

@@ -73,6 +73,8 @@ void apply_overrides(const MapReader& m, SchemeConfig& s)
                {NegativePressure::keep, NegativePressure::clamp});
     real("sound_speed", s.sound_speed);
     real("acoustic_courant", s.acoustic_courant);
+    if (m.has("quasi_compressibility"))
+        s.quasi_compressibility = m.boolean("quasi_compressibility");
     real("kk_beta", s.kk_beta);
 }
 

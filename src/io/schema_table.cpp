@@ -139,10 +139,14 @@ void declare_scheme(std::vector<D>& v)
         .in(left_open(0, 1));
     comp("negative_pressure", T::choice, "", "what to do with negative pressures")
         .one_of(names({NegativePressure::keep, NegativePressure::clamp}));
-    comp("sound_speed", T::real, "m/s", "EOS / quasi-compressible sound speed; 0 = derived")
+    comp("sound_speed", T::real, "m/s",
+         "sound speed of eos and of eq. 13's term (quasi-compressible); 0 = derived")
         .in(ge(0));
-    comp("acoustic_courant", T::real, "", "eos: the step obeys sound_speed dt / l0 <= this")
+    comp("acoustic_courant", T::real, "",
+         "eos, eq. 13's term: the step obeys sound_speed dt / l0 <= this")
         .in(left_open(0, 1));
+    comp("quasi_compressibility", T::boolean, "",
+         "hs, tanaka-masunaga: add eq. 13's (P^{k+1} - P^k) / (c^2 dt^2)");
     comp("kk_beta", T::real, "", "kondo-koshizuka beta (with gamma <= beta)").in(closed(0, 1));
 }
 

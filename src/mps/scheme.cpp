@@ -18,6 +18,12 @@ const char* const kPresets[] = {"original",        "single-layer",   "single-lay
 
 const char* const* scheme_preset_names() { return kPresets; }
 
+bool has_sound_speed(const SchemeConfig& s)
+{
+    return s.source == SourceScheme::eos || s.source == SourceScheme::quasi_compressible ||
+           s.quasi_compressibility;
+}
+
 SchemeConfig scheme_preset(const std::string& name)
 {
     SchemeConfig s; // defaults are the original Koshizuka & Oka scheme
@@ -61,29 +67,54 @@ SchemeConfig scheme_preset(const std::string& name)
     // The literature schemes of METHOD.md section 4.2 (sources: time/ppe_source_literature.hpp,
     // time/eos_pressure.hpp). Dummy-row walls, the surface test and the gradient of the
     // original unless the authors changed them; relaxation 1: the sources as printed.
+    // The three velocity sources (eq. 13, 14, 18) ask the pressure to cancel the whole
+    // velocity divergence in one step; without eq. 13's compressibility term nothing limits
+    // how fast the pressure may change, and a particle that joins the bulk next to a wall or
+    // the free surface takes the full impulse alone (measured on the dam break,
+    // docs/case-format.md "Measured: dam break and hydrostatic tank"). eq. 13's term acts only
+    // when the acoustic Courant number C = c dt / l0 is about 1 or less: its diagonal
+    // 1/(c^2 dt^2) is 0.93 / C^2 of the Laplacian's (r_e,lap = 4 l0, lambda = 3.71 l0^2).
     if (name == "khayyer-gotoh") {
         // Khayyer & Gotoh 2009 (CMPS-HS): eq. 14 with their momentum-conserving gradient (eq. 12,
-        // here `conservative`, time/pressure_gradient.hpp).
+        // here `conservative`, time/pressure_gradient.hpp). As printed it stops on the dam
+        // break (t = 0.060 s at l0 = 8 mm, 0.042 s at 4 mm); quasi_compressibility: true runs
+        // it to 1 s at both, with the acoustic Courant number 0.5 set here (used only then).
         s.source = SourceScheme::hs;
         s.gradient = GradientScheme::conservative;
         s.relaxation = 1.0;
+        s.acoustic_courant = 0.5;
         return s;
     }
     if (name == "quasi-compressible") {
         // Khayyer & Gotoh's eq. 13 alone (the original gradient); the sound speed is derived
         // from the case (sound_speed 0), and the separate artificial compressibility stays
-        // off: eq. 13 carries its own diagonal.
+        // off: eq. 13 carries its own diagonal. Acoustic Courant number 0.5, measured on the
+        // dam break (cases/dambreak, courant 0.2): at the case's dt = 1 ms (C = 3) the run
+        // stops at t = 0.071 s, with C = 2 at 0.069 s; with the walls raised to 1.5 m, C = 1
+        // stops at 0.84 s (l0 = 8 mm) and 0.93 s (4 mm), and C = 0.5 runs to 1 s at both (with
+        // the case's 0.6 m walls a splash droplet trips the runaway guard at 0.69 / 0.60 s).
+        // Negative pressures clamped: eq. 13 carries P^k over from step to step, so a tension
+        // below the free surface is not forgotten; with `keep` the hydrostatic tank stops at
+        // 0.71 s, with `clamp` it runs 2 s (docs/case-format.md).
         s.source = SourceScheme::quasi_compressible;
         s.relaxation = 1.0;
         s.compressibility = 0.0;
+        s.acoustic_courant = 0.5;
+        s.negative_pressure = NegativePressure::clamp;
         return s;
     }
     if (name == "tanaka-masunaga") {
-        // Tanaka & Masunaga 2010, eq. 18; gamma: see docs/case-format.md (the reviewed paper
-        // prints no value).
+        // Tanaka & Masunaga 2010, eq. 18 as the reviewed paper prints it; gamma: see
+        // docs/case-format.md (the reviewed paper prints no value). Their title names
+        // quasi-compressibility as the stabiliser, whose form the reviewed paper does not
+        // print: as printed the scheme stops on the dam break (t = 0.082 s at l0 = 8 mm, 0.048 s
+        // at 4 mm); quasi_compressibility: true (eq. 13's term, our reading) runs it to 1 s (at
+        // 4 mm with walls raised to 1.5 m, else a splash droplet trips the runaway guard at
+        // 0.58 s), with the acoustic Courant number 0.5 set here (used only then).
         s.source = SourceScheme::tanaka_masunaga;
         s.relaxation = 1.0;
         s.gamma = 0.01;
+        s.acoustic_courant = 0.5;
         return s;
     }
     if (name == "kondo-koshizuka") {

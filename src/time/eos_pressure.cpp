@@ -63,7 +63,7 @@ Real fluid_extent(const GeometrySpec& g, const Vec2& down)
 Real resolved_sound_speed(const CaseConfig& c)
 {
     const SchemeConfig& s = c.scheme;
-    if (s.source != SourceScheme::eos && s.source != SourceScheme::quasi_compressible) return 0.0;
+    if (!has_sound_speed(s)) return 0.0;
     if (s.sound_speed > 0) return s.sound_speed;
     const Real g = norm(c.physics.gravity);
     Real fall = 0;
@@ -75,7 +75,8 @@ Real resolved_sound_speed(const CaseConfig& c)
     if (!(speed > 0))
         throw InputError(c.file, "scheme.sound_speed",
                          "cannot be derived for source '" + std::string(to_string(s.source)) +
-                             "' (no gravity and no initial motion): give a value > 0");
+                             "'" + (s.quasi_compressibility ? " with quasi_compressibility" : "") +
+                             " (no gravity and no initial motion): give a value > 0");
     return speed;
 }
 

@@ -23,13 +23,20 @@ void literature_source(const LiteratureSourceParams& p, const NeighborList& list
                 active.size() >= static_cast<std::size_t>(particles.n_local()),
             "literature_source: the list and `active` must cover the owned particles");
     diag.clear();
+    require(!p.quasi_compressibility || p.source == SourceScheme::hs ||
+                p.source == SourceScheme::tanaka_masunaga,
+            "literature_source: quasi_compressibility is for the hs and tanaka-masunaga sources");
     switch (p.source) {
-    case SourceScheme::hs: hs_source(p, list, particles, active, rhs); return;
+    case SourceScheme::hs:
+        hs_source(p, list, particles, active, rhs);
+        if (p.quasi_compressibility) add_quasi_compressibility(p, particles, active, rhs, diag);
+        return;
     case SourceScheme::quasi_compressible:
         quasi_compressible_source(p, list, particles, active, rhs, diag);
         return;
     case SourceScheme::tanaka_masunaga:
         tanaka_masunaga_source(p, list, particles, active, pnd, rhs);
+        if (p.quasi_compressibility) add_quasi_compressibility(p, particles, active, rhs, diag);
         return;
     case SourceScheme::kondo_koshizuka:
         kondo_koshizuka_source(p, particles, active, pnd, rhs);
@@ -42,7 +49,8 @@ void literature_source(const LiteratureSourceParams& p, const NeighborList& list
 
 void Simulation::literature_rhs(Real dt, const std::vector<std::uint8_t>& active)
 {
-    // rhs_ for eq. 13, 14, 16 or 18, and eq. 13's diagonal added to diag_extra_ (which holds
+    // rhs_ for eq. 13, 14, 16 or 18, and eq. 13's diagonal (source quasi-compressible, or
+    // scheme.quasi_compressibility on eq. 14 or 18) added to diag_extra_ (which holds
     // the scheme.compressibility term, if any). Kondo & Koshizuka's N^{k-1} is looked up here:
     // the halo layout is still that of the start of the step, where pnd_start_ was computed.
     const SchemeConfig& s = config_.scheme;
@@ -60,6 +68,7 @@ void Simulation::literature_rhs(Real dt, const std::vector<std::uint8_t>& active
     p.gamma = s.gamma;
     p.kk_beta = s.kk_beta;
     p.sound_speed = constants_.sound_speed;
+    p.quasi_compressibility = s.quasi_compressibility;
     const LiteratureSourcePnd pnd{pnd_start_, single_layer_ ? missing_start_ : none,
                                   pnd_previous_, single_layer_ ? missing_ : none};
     std::vector<Real> diag;

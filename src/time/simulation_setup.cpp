@@ -134,9 +134,11 @@ void Simulation::initialise()
 Real Simulation::next_dt() const
 {
     const TimeConfig& t = config_.time;
-    // wc-mps: the explicit EOS also limits the step by the sound speed (time/eos_pressure.hpp).
-    const bool eos = config_.scheme.source == SourceScheme::eos;
-    if (t.dt > 0 && eos) return std::min(t.dt, acoustic_dt_limit(config_, constants_.sound_speed));
+    // The schemes with a sound speed (wc-mps's explicit EOS, eq. 13's compressibility term)
+    // also limit the step by it (time/eos_pressure.hpp).
+    const bool acoustic = has_sound_speed(config_.scheme);
+    if (t.dt > 0 && acoustic)
+        return std::min(t.dt, acoustic_dt_limit(config_, constants_.sound_speed));
     if (t.dt > 0) return t.dt;
     Real local = 0;
     for (LocalIndex i = 0; i < particles_.n_local(); ++i)
@@ -151,7 +153,7 @@ Real Simulation::next_dt() const
     if (viscous_)
         dt = std::min(dt, t.viscous_number * constants_.l0 * constants_.l0 /
                               config_.physics.viscosity);
-    if (eos) dt = std::min(dt, acoustic_dt_limit(config_, constants_.sound_speed));
+    if (acoustic) dt = std::min(dt, acoustic_dt_limit(config_, constants_.sound_speed));
     return std::max(dt, t.dt_min);
 }
 

@@ -11,29 +11,42 @@
 // instead of towards zero) and a velocity-divergence source instead of the PND deviation. So
 // the scheme uses scheme.sound_speed c (0 = derived, time/eos_pressure.hpp) for k_i, and
 // scheme.compressibility, if also set, adds its own diagonal on top (the preset leaves it 0).
-// Large c recovers the incompressible divergence-free projection.
+// Large c recovers the incompressible divergence-free projection: the term weighs against the
+// Laplacian's diagonal 2d/(lambda) as 0.93/C^2, C = c dt / l0 (r_e,lap = 4 l0, lambda = 3.71
+// l0^2), so the step obeys C <= scheme.acoustic_courant (time/eos_pressure.hpp; preset 0.5).
+// add_quasi_compressibility is the term alone, which scheme.quasi_compressibility adds to the
+// hs and tanaka-masunaga sources.
 #include "mpsflow/core/error.hpp"
 #include "mpsflow/time/ppe_source_literature.hpp"
 
 namespace mpsflow {
+
+void add_quasi_compressibility(const LiteratureSourceParams& p, const Particles& particles,
+                               const std::vector<std::uint8_t>& active, std::vector<Real>& rhs,
+                               std::vector<Real>& diag)
+{
+    require(p.sound_speed > 0, "add_quasi_compressibility: the sound speed must be resolved");
+    const auto n = static_cast<std::size_t>(particles.n_local());
+    require(rhs.size() >= n, "add_quasi_compressibility: rhs must cover the owned particles");
+    const Real k = 1.0 / (p.sound_speed * p.sound_speed * p.dt * p.dt);
+    diag.assign(n, k);
+    for (std::size_t i = 0; i < n; ++i)
+        if (active[i]) rhs[i] += k * particles.pressure[i];
+}
 
 void quasi_compressible_source(const LiteratureSourceParams& p, const NeighborList& list,
                                const Particles& particles,
                                const std::vector<std::uint8_t>& active, std::vector<Real>& rhs,
                                std::vector<Real>& diag)
 {
-    require(p.sound_speed > 0, "quasi_compressible_source: the sound speed must be resolved");
     const LocalIndex n = particles.n_local();
     std::vector<Real> div;
     velocity_divergence(list, particles.position, particles.velocity, p.n0, div);
-    const Real k = 1.0 / (p.sound_speed * p.sound_speed * p.dt * p.dt);
     rhs.assign(static_cast<std::size_t>(n), 0.0);
-    diag.assign(static_cast<std::size_t>(n), k);
-    for (LocalIndex i = 0; i < n; ++i) {
-        if (!active[static_cast<std::size_t>(i)]) continue;
-        rhs[static_cast<std::size_t>(i)] = k * particles.pressure[static_cast<std::size_t>(i)] -
-                                           p.rho / p.dt * div[static_cast<std::size_t>(i)];
-    }
+    for (LocalIndex i = 0; i < n; ++i)
+        if (active[static_cast<std::size_t>(i)])
+            rhs[static_cast<std::size_t>(i)] = -p.rho / p.dt * div[static_cast<std::size_t>(i)];
+    add_quasi_compressibility(p, particles, active, rhs, diag);
 }
 
 } // namespace mpsflow

@@ -19,6 +19,13 @@ void require_supported(const CaseConfig& c)
         throw InputError(c.file, "scheme.relaxation",
                          std::string("source '") + to_string(s.source) +
                              "' has no relaxation (set 1, as its preset does)");
+    // eq. 13's compressibility term on the other velocity sources (quasi-compressible has it).
+    if (s.quasi_compressibility && s.source != SourceScheme::hs &&
+        s.source != SourceScheme::tanaka_masunaga)
+        throw InputError(c.file, "scheme.quasi_compressibility",
+                         std::string("adds eq. 13's term to sources 'hs' and 'tanaka-masunaga' "
+                                     "only, not to '") +
+                             to_string(s.source) + "'");
     // The density-invariance term is part of the pnd-difference source (time/ppe_source.hpp),
     // and the gamma of eq. 18 and eq. 16.
     if (s.gamma != 0 && s.source != SourceScheme::pnd_difference &&

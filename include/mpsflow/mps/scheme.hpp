@@ -51,12 +51,20 @@ struct SchemeConfig {
     Real collision_distance = 0.5; ///< collision distance, in units of l0
     NegativePressure negative_pressure = NegativePressure::keep;
     Real sound_speed = 0.0;     ///< EOS / quasi-compressible sound speed [m/s]; 0 = derived
-    Real acoustic_courant = 0.2;///< eos: the step obeys sound_speed dt / l0 <= this
+    Real acoustic_courant = 0.2;///< has_sound_speed(): the step obeys sound_speed dt / l0 <= this
+    /// hs, tanaka-masunaga: add eq. 13's (P^{k+1} - P^k)/(c^2 dt^2)
+    /// (time/ppe_source_literature.hpp)
+    bool quasi_compressibility = false;
     Real kk_beta = 0.5;         ///< kondo-koshizuka beta (gamma = `gamma`), 0 <= gamma <= beta <= 1
     MissingWall missing_wall = MissingWall::none; ///< single-layer only (see MissingWall)
 
     int resolved_dummy_rows() const;
 };
+
+/// True for the schemes with a sound speed: source eos (eq. 15), source quasi-compressible
+/// (eq. 13) and quasi_compressibility (eq. 13's term on hs or tanaka-masunaga). Their step also
+/// obeys sound_speed dt / l0 <= acoustic_courant (time/eos_pressure.hpp).
+bool has_sound_speed(const SchemeConfig& s);
 
 /// The preset's components. Throws std::invalid_argument for an unknown name.
 SchemeConfig scheme_preset(const std::string& name);

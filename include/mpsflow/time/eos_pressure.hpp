@@ -17,7 +17,10 @@
 // fluid can fall further than its initial height.
 // Time step: explicit in the sound speed, so the step also obeys the acoustic condition
 //     c dt / l0 <= scheme.acoustic_courant
-// (Simulation::next_dt, with time.dt or time.courant; the smaller step wins).
+// (Simulation::next_dt, with time.dt or time.courant; the smaller step wins). The same sound
+// speed and step condition serve eq. 13's compressibility term (source quasi-compressible, or
+// scheme.quasi_compressibility on hs / tanaka-masunaga; time/ppe_source_literature.hpp), which
+// acts only when c dt / l0 is about 1 or less.
 #include <cstdint>
 #include <vector>
 
@@ -41,9 +44,10 @@ struct EosParams {
 void eos_pressure(const EosParams& params, const std::vector<std::uint8_t>& active,
                   const std::vector<Real>& missing, Particles& particles);
 
-/// The sound speed the case uses (see above) when the source is eos or quasi-compressible, 0
-/// for other sources. Throws InputError (key scheme.sound_speed) when it cannot be derived
-/// (no gravity and no initial motion).
+/// The sound speed the case uses (see above) for the schemes with one (has_sound_speed in
+/// mps/scheme.hpp: eos, quasi-compressible, quasi_compressibility), 0 for others. Throws
+/// InputError (key scheme.sound_speed) when it cannot be derived (no gravity and no initial
+/// motion).
 Real resolved_sound_speed(const CaseConfig& config);
 
 /// The acoustic step limit scheme.acoustic_courant * l0 / c. Requires c > 0.

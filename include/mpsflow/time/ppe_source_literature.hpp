@@ -16,6 +16,8 @@
 //                      printed)
 //   quasi-compressible Khayyer & Gotoh (2009), eq. 13:  k_i = 1/(c^2 dt^2),
 //                      b_i = P^k_i/(c^2 dt^2) - rho/dt <div u*>_i
+//                      (with scheme.quasi_compressibility, hs and tanaka-masunaga get the same
+//                      k_i and add k_i P^k_i to their b_i: eq. 13's term on eq. 14 or eq. 18)
 //   tanaka-masunaga    Tanaka & Masunaga (2010), eq. 18:
 //                      b_i = -rho/dt <div u*>_i + gamma rho/dt^2 (N^k_i - n0)/n0
 //   kondo-koshizuka    Kondo & Koshizuka (2011), eq. 16:
@@ -44,6 +46,7 @@ struct LiteratureSourceParams {
     Real gamma = 0;        ///< tanaka-masunaga gamma, kondo-koshizuka gamma (scheme.gamma)
     Real kk_beta = 0;      ///< kondo-koshizuka beta (scheme.kk_beta)
     Real sound_speed = 0;  ///< quasi-compressible c [m/s], resolved (> 0)
+    bool quasi_compressibility = false; ///< hs, tanaka-masunaga: add eq. 13's term
 };
 
 /// The per-particle PND inputs, indexed by owned particle: N* = particles.pnd + missing_now,
@@ -86,6 +89,11 @@ void pnd_rate_standard(const NeighborList& list, const std::vector<VecD>& positi
 void hs_source(const LiteratureSourceParams& p, const NeighborList& list,
                const Particles& particles, const std::vector<std::uint8_t>& active,
                std::vector<Real>& rhs);
+/// eq. 13's compressibility term: diag = 1/(c^2 dt^2) on every owned row, and
+/// rhs_i += diag_i P^k_i on the active rows (src/time/source_quasi_compressible.cpp).
+void add_quasi_compressibility(const LiteratureSourceParams& p, const Particles& particles,
+                               const std::vector<std::uint8_t>& active, std::vector<Real>& rhs,
+                               std::vector<Real>& diag);
 void quasi_compressible_source(const LiteratureSourceParams& p, const NeighborList& list,
                                const Particles& particles,
                                const std::vector<std::uint8_t>& active, std::vector<Real>& rhs,

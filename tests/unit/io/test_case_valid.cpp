@@ -212,6 +212,25 @@ TEST(CaseValid, ResolvedYamlReadsBackIdentically)
     }
 }
 
+TEST(CaseValid, ResolvedYamlKeepsEverySchemeOverride)
+{
+    // A restart continues with the case read back from the checkpoint's resolved YAML
+    // (driver/restart.cpp): a component missing from it would silently fall back to the
+    // preset's value (acoustic_courant and kk_beta once did).
+    const CaseConfig a = parse_case(kDamBreak, "a.yaml",
+                                    {"scheme=tanaka-masunaga", "scheme.acoustic_courant=0.3",
+                                     "scheme.kk_beta=0.7", "scheme.quasi_compressibility=true"});
+    ASSERT_EQ(a.scheme.acoustic_courant, 0.3);
+    ASSERT_EQ(a.scheme.kk_beta, 0.7);
+    ASSERT_TRUE(a.scheme.quasi_compressibility);
+    const CaseConfig b = parse_case(a.resolved_yaml, "resolved.yaml", {});
+    EXPECT_EQ(b.scheme.preset, "tanaka-masunaga");
+    EXPECT_EQ(b.scheme.acoustic_courant, 0.3);
+    EXPECT_EQ(b.scheme.kk_beta, 0.7);
+    EXPECT_TRUE(b.scheme.quasi_compressibility);
+    EXPECT_EQ(emit_case_yaml(a), emit_case_yaml(b));
+}
+
 TEST(CaseValid, ReadCaseFileReadsAndReportsMissingFiles)
 {
     const std::string path = std::string(MPSFLOW_BINARY_DIR) + "/io_test_dam.yaml";

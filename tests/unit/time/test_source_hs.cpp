@@ -72,6 +72,28 @@ TEST(SourceHs, UniformContractionOnTheLattice)
     EXPECT_NEAR(rate[0], a * 2.1 * (4.0 + 4.0 / std::sqrt(2.0) + 2.0), 1e-12);
 }
 
+TEST(SourceHs, RateOverN0IsRTimesTheDivergenceOnTheLattice)
+{
+    // For any linear field u = G r on the lattice, (Dn/Dt)/n0 = -R <div u> with
+    // R = sum_j (r_e / r_ij) / (d n0) = 1.4175 (r_e = 2.1): eq. 14 asks the pressure to remove
+    // 1.42 times the divergence that eq. 13 and 18 remove (docs/case-format.md).
+    const Particles p = lattice(3, 0.3, 0.1, -0.2, -0.5);
+    const NeighborList list = make_list(p, kRe, 4.0);
+    std::vector<Real> rate, div;
+    Real n0 = 0, sum_re_r = 0;
+    for (LocalIndex j = 1; j < p.n_local(); ++j) {
+        const Real r = norm(p.position[j]);
+        n0 += standard_weight(r, kRe);
+        if (r < kRe) sum_re_r += kRe / r;
+    }
+    pnd_rate_standard(list, p.position, p.velocity, kRe, rate);
+    velocity_divergence(list, p.position, p.velocity, n0, div);
+    EXPECT_NEAR(div[0], 0.3 - 0.5, 1e-12);
+    const Real R = sum_re_r / (2.0 * n0);
+    EXPECT_NEAR(R, 1.4175, 1e-4);
+    EXPECT_NEAR(rate[0] / n0, -R * div[0], 1e-12);
+}
+
 TEST(SourceHs, SourceScalesTheRateAndSkipsInactiveRows)
 {
     const Particles p = three_pairs();
