@@ -21,15 +21,17 @@ import mpsflow_metrics as metrics  # noqa: E402
 class RunData:
     """A run of the plan with its outputs: summary, record, probes, resolved case."""
 
-    def __init__(self, work, run):
+    def __init__(self, directory, run=None, record_path=None):
+        """`directory`: the run directory; `run`: its plan entry (or None outside a plan);
+        `record_path`: the runner's record of the run, if any."""
         import yaml
         self.run = run
-        self.dir = plan.run_dir(work, run)
+        self.dir = directory
         with open(os.path.join(self.dir, 'summary.json')) as f:
             self.summary = json.load(f)
         self.record = None
-        if os.path.isfile(plan.record_path(work, run)):
-            with open(plan.record_path(work, run)) as f:
+        if record_path and os.path.isfile(record_path):
+            with open(record_path) as f:
                 self.record = json.load(f)
         self.case = yaml.safe_load(self.summary['provenance']['case'])
         path = os.path.join(self.dir, 'probes.csv')
@@ -76,7 +78,7 @@ class RunData:
 def load_run(work, run):
     if not os.path.isfile(os.path.join(plan.run_dir(work, run), 'summary.json')):
         return None
-    return RunData(work, run)
+    return RunData(plan.run_dir(work, run), run, plan.record_path(work, run))
 
 
 def clipped(window, t_last):
