@@ -61,11 +61,15 @@ def cost(d, record):
     return out
 
 
+TANK_COLUMNS = ['pressure_error', 'noise_raw', 'noise_filtered', 'lag1', 'surface_drift_l0']
+DAMBREAK_COLUMNS = ['front_error_unshifted', 'front_error_shifted', 'front_shift',
+                    'residual_height_error']
+
+
 def tank_errors(d, cfg, completed):
     """Bed probe mean error and noise (fractions of rho g (h - y_p)), lag-1, surface drift (l0)."""
     st = vm.probe_stats(d, cfg['bed_probe'], cfg['window'])
-    out = {'pressure_error': '', 'noise_raw': '', 'noise_filtered': '', 'lag1': '',
-           'surface_drift_l0': ''}
+    out = {k: '' for k in TANK_COLUMNS}
     if not completed or st.get('window') is None:
         return out
     out.update({'pressure_error': st['mean_error'], 'noise_raw': st['noise_raw'] / st['reference'],
@@ -77,8 +81,7 @@ def tank_errors(d, cfg, completed):
 
 
 def dambreak_errors(d, cfg, completed):
-    out = {'front_error_unshifted': '', 'front_error_shifted': '', 'front_shift': '',
-           'residual_height_error': ''}
+    out = {k: '' for k in DAMBREAK_COLUMNS}
     if not completed:
         return out
     front, height = metrics.mm_tables()
@@ -106,10 +109,11 @@ def measure(work, run, cfg):
            'commit': s['provenance']['commit'],
            'loadavg': d.record['loadavg_start'][0] if d.record else ''}
     row.update(cost(d, d.record))
-    if run['case'] == 'hydrostatic':
-        row.update(tank_errors(d, cfg, completed))
-    else:
-        row.update(dambreak_errors(d, cfg, completed))
+    # Every row has both cases' columns (blank for the other case), so one CSV holds both.
+    tank = tank_errors(d, cfg, completed) if run['case'] == 'hydrostatic' else None
+    dam = dambreak_errors(d, cfg, completed) if run['case'] == 'dambreak' else None
+    row.update(tank or {k: '' for k in TANK_COLUMNS})
+    row.update(dam or {k: '' for k in DAMBREAK_COLUMNS})
     drift = pnd_volume_drift(run_dir, s['constants']['n0']) if completed else None
     row.update({'volume_drift': drift if drift is not None else '',
                 'penetrations': s['penetrations'], 'leaked': s['particles']['leaked'],
