@@ -32,9 +32,14 @@ import rows_csv  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(HERE))
 
 SCHEMES = ['original', 'single-layer', 'single-layer-paper', 'khayyer-gotoh',
-           'quasi-compressible', 'tanaka-masunaga', 'kondo-koshizuka', 'wc-mps']
+           'quasi-compressible', 'tanaka-masunaga', 'kondo-koshizuka', 'wc-mps',
+           'khayyer-gotoh+qc', 'tanaka-masunaga+qc']
+# A scheme name with '+qc' is its preset with eq. 13's term switched on
+# (scheme.quasi_compressibility, docs/case-format.md): the combination that lets the printed
+# khayyer-gotoh and tanaka-masunaga sources run past the first 0.1 s.
+VARIANTS = {'qc': ['scheme.quasi_compressibility=true']}
 KERNELS = ['standard', 'wendland']
-STANDARD_ONLY = {'khayyer-gotoh'}   # eq. 14 is derived for the standard kernel (refused otherwise)
+STANDARD_ONLY = {'khayyer-gotoh', 'khayyer-gotoh+qc'}   # eq. 14 is derived for the standard kernel (refused otherwise)
 
 # Simulated time and measuring windows. The tank is started hydrostatic and measured over its
 # second half; the dam break runs to T = t sqrt(2 g / L) = 3, the end of Martin & Moyce's table
@@ -66,10 +71,15 @@ def plan(cases, spacings, schemes, kernels):
 
 def command(exe, run):
     cfg = CASES[run['case']]
+    preset, *variants = run['scheme'].split('+')
+    extra = []
+    for v in variants:
+        for kv in VARIANTS[v]:
+            extra += ['--set', kv]
     return [exe, 'run', os.path.join(ROOT, cfg['file']), '--overwrite',
-            '--set', 'scheme=%s' % run['scheme'], '--set', 'scheme.kernel=%s' % run['kernel'],
+            '--set', 'scheme=%s' % preset, '--set', 'scheme.kernel=%s' % run['kernel'],
             '--set', 'spacing=%g' % run['l0'], '--set', 'time.end=%.6g' % cfg['end'],
-            '--set', 'output.interval=%.6g' % cfg['end']]
+            '--set', 'output.interval=%.6g' % cfg['end']] + extra
 
 
 def version(exe):

@@ -15,7 +15,8 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 
 COLORS = {'original': 'tab:blue', 'single-layer': 'tab:red', 'single-layer-paper': 'tab:pink',
           'khayyer-gotoh': 'tab:green', 'quasi-compressible': 'tab:olive',
-          'tanaka-masunaga': 'tab:purple', 'kondo-koshizuka': 'tab:brown', 'wc-mps': 'tab:gray'}
+          'tanaka-masunaga': 'tab:purple', 'kondo-koshizuka': 'tab:brown', 'wc-mps': 'tab:gray',
+          'khayyer-gotoh+qc': 'tab:cyan', 'tanaka-masunaga+qc': 'tab:orange'}
 MARKERS = {0.008: 'o', 0.004: 's', 0.002: '^'}
 
 # (case, error column, axis label) of each panel
