@@ -61,18 +61,23 @@ def cost(d, record):
     return out
 
 
-TANK_COLUMNS = ['pressure_error', 'noise_raw', 'noise_filtered', 'lag1', 'surface_drift_l0']
+TANK_COLUMNS = ['pressure_error', 'pressure_rms_error', 'noise_raw', 'noise_filtered', 'lag1', 'surface_drift_l0']
 DAMBREAK_COLUMNS = ['front_error_unshifted', 'front_error_shifted', 'front_shift',
                     'residual_height_error']
 
 
 def tank_errors(d, cfg, completed):
-    """Bed probe mean error and noise (fractions of rho g (h - y_p)), lag-1, surface drift (l0)."""
+    """Bed probe mean error, RMS error and noise (fractions of rho g (h - y_p)), lag-1, surface
+    drift (l0)."""
     st = vm.probe_stats(d, cfg['bed_probe'], cfg['window'])
     out = {k: '' for k in TANK_COLUMNS}
     if not completed or st.get('window') is None:
         return out
-    out.update({'pressure_error': st['mean_error'], 'noise_raw': st['noise_raw'] / st['reference'],
+    # RMS of (p - reference) / reference over the window: bias and noise together
+    # (noise_raw is the population standard deviation, so rms^2 = mean^2 + std^2).
+    rms = math.hypot(st['mean_error'], st['noise_raw'] / st['reference'])
+    out.update({'pressure_error': st['mean_error'], 'pressure_rms_error': rms,
+                'noise_raw': st['noise_raw'] / st['reference'],
                 'noise_filtered': st['noise_filtered'] / st['reference'], 'lag1': st['lag1']})
     t, y = d.signal(cfg['surface_probe'])
     surf = metrics.noise(t, y, cfg['window'][0], cfg['window'][1])['mean']

@@ -21,7 +21,8 @@ MARKERS = {0.008: 'o', 0.004: 's', 0.002: '^'}
 
 # (case, error column, axis label) of each panel
 PANELS = {
-    'hydrostatic': [('pressure_error', '|bed pressure error| (fraction of ρg(h−y))', True),
+    'hydrostatic': [('pressure_rms_error', 'bed pressure RMS error (fraction of ρg(h−y))', False),
+                    ('pressure_error', '|mean bed pressure error| (fraction)', True),
                     ('noise_filtered', 'bed pressure noise, 20 ms mean (fraction)', False)],
     'dambreak': [('front_error_shifted', 'front_error after the best shift', False),
                  ('front_error_unshifted', 'front_error, unshifted', False)],
@@ -71,7 +72,7 @@ def completed_points(rows, case, column, absolute):
 
 def plot_case(plt, rows, case, path):
     panels = PANELS[case]
-    fig, axes = plt.subplots(1, len(panels), figsize=(6.2 * len(panels), 4.8))
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.6 * len(panels), 4.8))
     for ax, (column, label, absolute) in zip(axes, panels):
         pts = completed_points(rows, case, column, absolute)
         for c, e, r in pts:
@@ -113,7 +114,7 @@ def fmt(v, spec='%.3g', pct=False):
 def table(rows, case):
     if case == 'hydrostatic':
         head = ['l0', 'scheme', 'kernel', 'status', 'fluid', 'steps', 'CPU s', 'µs/step (CPU)',
-                'PPE share', 'PPE its', 'bed error', 'noise raw', 'noise filt', 'lag-1',
+                'PPE share', 'PPE its', 'bed error', 'RMS error', 'noise raw', 'noise filt', 'lag-1',
                 'surface drift (l0)', 'volume drift', 'pen.']
     else:
         head = ['l0', 'scheme', 'kernel', 'status', 'fluid', 'steps', 'CPU s', 'µs/step (CPU)',
@@ -129,7 +130,8 @@ def table(rows, case):
                  fmt(r['cpu_s'], '%.1f'), fmt(r['us_per_particle_step_cpu'], '%.1f'),
                  fmt(r['ppe_share'], '%.2f'), fmt(r['ppe_iterations_mean'], '%.1f')]
         if case == 'hydrostatic':
-            cells += [fmt(r['pressure_error'], '%+.2f', True), fmt(r['noise_raw'], '%.2f', True),
+            cells += [fmt(r['pressure_error'], '%+.2f', True),
+                      fmt(r['pressure_rms_error'], '%.2f', True), fmt(r['noise_raw'], '%.2f', True),
                       fmt(r['noise_filtered'], '%.2f', True), fmt(r['lag1'], '%+.2f'),
                       fmt(r['surface_drift_l0'], '%+.2f')]
         else:
