@@ -79,7 +79,7 @@ Columns make_particle_codes(const std::vector<std::int64_t>& roles, LocalIndex n
     for (std::size_t j = 0; j < roles.size(); ++j) {
         const std::int64_t role = roles[j];
         s.code[j] = role >= 0 && role < n_unknowns ? s.row_of_role[static_cast<std::size_t>(role)]
-                    : role == kDirichlet           ? kCodeDirichlet
+                    : role == kDirichlet || role == kDirichletNoRow ? kCodeDirichlet
                     : role == kExcluded            ? kCodeExcluded
                                                    : kCodeInvalid;
         out.shared = out.shared || (role >= 0 && j >= static_cast<std::size_t>(n_owned));
@@ -123,7 +123,7 @@ Columns make_codes(const std::vector<std::int64_t>& roles, LocalIndex n_owned,
                 std::lower_bound(s.ghost_columns.begin(), s.ghost_columns.end(), role) -
                 s.ghost_columns.begin());
             code = g < below ? g : g + static_cast<std::int32_t>(n_rows);
-        } else if (role == kDirichlet) {
+        } else if (role == kDirichlet || role == kDirichletNoRow) {
             code = kCodeDirichlet;
         } else if (role == kExcluded) {
             code = kCodeExcluded;

@@ -14,7 +14,8 @@
 //
 // Two layouts. PpeLayout::unknowns (the default): one row per unknown (roles[i] >= 0), row
 // index = role. PpeLayout::particles, for one rank holding every unknown: one row per owned
-// particle with roles[i] >= 0 or == kDirichlet, in particle order, so a particle keeps its row
+// particle with roles[i] >= 0 or == kDirichlet (not kDirichletNoRow), in particle order, so a
+// particle keeps its row
 // while it switches between unknown and Dirichlet (this lets a preconditioner built for an
 // earlier step stay meaningful). A Dirichlet particle's row is diagonal only, with the
 // diagonal it would have as an unknown (so a preconditioner sees the right scale when it

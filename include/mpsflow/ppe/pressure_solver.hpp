@@ -4,8 +4,8 @@
 // Rows: one per active owned particle (roles[i] >= 0 gives its global row, numbered
 // contiguously per rank by prefix sum; the caller forwards roles to ghosts). For row i,
 //     c * sum_j w_lap_ij (P_i - P_j) + k_i P_i = b_i,      c = 2d / (n0_lap lambda)
-// over the neighbours j of i within r_e,lap with roles[j] >= 0 (unknown) or == kDirichlet
-// (P_j = 0, contributes to the diagonal only); neighbours with roles[j] == kExcluded are
+// over the neighbours j of i within r_e,lap with roles[j] >= 0 (unknown) or == kDirichlet or
+// kDirichletNoRow (P_j = 0, contributes to the diagonal only); neighbours with roles[j] == kExcluded are
 // ignored. k_i >= 0 is an optional artificial-compressibility diagonal term. With the sign so
 // chosen the matrix is symmetric positive definite when every connected group of unknowns
 // touches a Dirichlet neighbour (the caller pins groups that do not, see bc/activity).
@@ -51,6 +51,10 @@ namespace mpsflow {
 /// roles[] values besides a global row index.
 constexpr std::int64_t kDirichlet = -1;
 constexpr std::int64_t kExcluded = -2;
+/// Dirichlet (P = 0) for its neighbours' rows like kDirichlet, but without a row of its own in
+/// either layout (a dry wall particle, bc/wet_walls.hpp). In the unknowns layout the two are
+/// the same; in the particles layout kDirichlet keeps a diagonal-only row.
+constexpr std::int64_t kDirichletNoRow = -3;
 
 struct SolveResult {
     bool converged = false;
