@@ -25,11 +25,26 @@ nlohmann::json make_summary(const Simulation& sim, const RunTotals& tot, const P
     j["ranks"] = world_size();
     j["restarts"] = tot.restarts;
     for (const auto& [stage, s] : sim.timers().seconds()) j["stages"][stage] = s;
+    // The stages the case assembled, in order, and the ones it skips with the reason
+    // (time/pipeline.hpp; docs/case-format.md "summary.json pipeline").
+    const Pipeline pipeline = sim.pipeline();
+    j["pipeline"]["stages"] = pipeline.stages;
+    j["pipeline"]["skipped"] = nlohmann::json::object();
+    for (const auto& [stage, reason] : pipeline.skipped) j["pipeline"]["skipped"][stage] = reason;
+    j["pipeline"]["timed_under"] = nlohmann::json::object();
+    for (const auto& [stage, timer] : pipeline.timed_under)
+        j["pipeline"]["timed_under"][stage] = timer;
     j["ppe"]["solves"] = tot.ppe_solves;
     j["ppe"]["iterations_mean"] =
         tot.ppe_solves > 0 ? static_cast<double>(tot.ppe_iterations) / tot.ppe_solves : 0.0;
     j["ppe"]["iterations_max"] = tot.ppe_iterations_max;
     j["ppe"]["solver"] = sim.solver().describe();
+    j["ppe"]["pc_refresh"] = sim.solver().pc_refresh();
+    j["ppe"]["pc_setups"] = sim.solver().pc_setups();
+    const DryWallCounts dry = sim.dry_wall_counts();   // collective
+    j["ppe"]["dry_walls_mean"] =
+        dry.solves > 0 ? static_cast<double>(dry.dry) / static_cast<double>(dry.solves) : 0.0;
+    j["ppe"]["dry_wall_unknowns_dropped"] = dry.unknowns_dropped;
     j["particles"]["fluid_initial"] = tot.fluid_initial;
     j["particles"]["fluid_final"] = sim.global_count(Kind::fluid);
     j["particles"]["wall"] = sim.global_count(Kind::wall);

@@ -43,6 +43,7 @@ Simulation::Simulation(const CaseConfig& config, MPI_Comm comm)
                  sc.source == SourceScheme::tanaka_masunaga ||   // n^k of eq. 18
                  sc.source == SourceScheme::kondo_koshizuka;     // n^k of eq. 16
     smoothing_ = sc.xsph_eps > 0;
+    skip_dry_walls_ = !single_layer_ && !config_.solver.keep_dry_wall_rows;
     columns_.kernel = sc.kernel;
     columns_.l0 = constants_.l0;
     columns_.r_e = constants_.r_e;
@@ -106,6 +107,7 @@ void Simulation::initialise()
     particles_.clear();
     for (std::size_t k = begin; k < end; ++k) particles_.push_owned(scene.particles[k]);
     has_dummies_ = scene.counts.dummy > 0;
+    has_walls_ = scene.counts.wall > 0;
 
     // A margin of two cells lets fluid splash above the walls without leaving the grid.
     domain_lo_ = scene.lo;

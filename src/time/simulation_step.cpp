@@ -8,6 +8,7 @@
 #include "mpsflow/bc/inlet.hpp"
 #include "mpsflow/bc/wall_activity.hpp"
 #include "mpsflow/bc/wall_columns.hpp"
+#include "mpsflow/bc/wet_walls.hpp"
 #include "mpsflow/core/error.hpp"
 #include "mpsflow/core/log.hpp"
 #include "mpsflow/diag/guards.hpp"
@@ -39,12 +40,13 @@ StepReport Simulation::step(Real dt)
         halo_.build(particles_, *decomposition_);
         keep_start_positions();   // r^n for outlets / discharge probes (open_boundaries.cpp)
     }
-    if (start_pnd_) {   // 1b. n^t: neighbours at r^n (radius r_e; r_e,lap if viscous)
+    if (start_pnd_ || viscous_) {   // 1b. neighbours at r^n (radius r_e; r_e,lap if viscous)
         StageScope t(timers_, "neighbors");
         start_list_.build(particles_.position, particles_.n_local(),
                           viscous_ ? list_radius : constants_.r_e);
-        start_of_step_pnd();
+        if (start_pnd_) start_of_step_pnd();   // n^t
     }
+    if (viscous_) viscosity();   // 1c. nu lap(u) at r^n (skipped when nu = 0)
     {   // 2. predictor: gravity (+ viscosity) -> u*, r*; ghosts refreshed
         predictor(dt);
         const std::string runaway = check_runaway(particles_, domain_lo_, domain_hi_, comm_);
@@ -135,31 +137,31 @@ void Simulation::start_of_step_pnd()
     inlet_missing_pnd(start_list_, missing_start_, missing_lap_start_);   // open_boundaries.cpp
 }
 
+void Simulation::viscosity()
+{
+    // nu lap(u) at r^n from start_list_ (built at r^n with radius r_e,lap). Near single-layer
+    // walls the absent dummies (velocity 0) would add (0 - u_i) w_lap: the missing-wall PND on
+    // r_e,lap supplies the sum of their w_lap (already at r^n when the source needs n^t).
+    StageScope t(timers_, "viscosity");
+    const LocalIndex n = particles_.n_local();
+    compute_weights(start_list_, config_.scheme.kernel, constants_.r_e, constants_.r_lap);
+    laplacian(start_list_, particles_.velocity, constants_.lattice.n0_lap,
+              constants_.lattice.lambda, lap_u_);
+    if (missing_everywhere()) {
+        if (!start_pnd_)
+            missing_wall_pnd(columns_, start_list_, particles_, missing_start_,
+                             missing_lap_start_);
+        const Real c = constants_.lap_coefficient;
+        for (LocalIndex i = 0; i < n; ++i)
+            lap_u_[i] -= (c * missing_lap_start_[i]) * particles_.velocity[i];
+    }
+}
+
 void Simulation::predictor(Real dt)
 {
     StageScope t(timers_, "predictor");
     const LocalIndex n = particles_.n_local();
     const VecD g = config_.physics.gravity;
-    if (viscous_) {
-        // The viscous term needs neighbours at r^n (start_list_ when the source needs n^t;
-        // the list at r* is built afterwards). Near single-layer walls the absent dummies
-        // (velocity 0) would add (0 - u_i) w_lap: the missing-wall PND on r_e,lap supplies the
-        // sum of their w_lap.
-        NeighborList& list = start_pnd_ ? start_list_ : neighbors_;
-        if (!start_pnd_)
-            neighbors_.build(particles_.position, n, std::max(constants_.r_lap, constants_.r_e));
-        compute_weights(list, config_.scheme.kernel, constants_.r_e, constants_.r_lap);
-        laplacian(list, particles_.velocity, constants_.lattice.n0_lap, constants_.lattice.lambda,
-                  lap_u_);
-        if (missing_everywhere()) {
-            if (!start_pnd_)
-                missing_wall_pnd(columns_, neighbors_, particles_, missing_start_,
-                                 missing_lap_start_);
-            const Real c = constants_.lap_coefficient;
-            for (LocalIndex i = 0; i < n; ++i)
-                lap_u_[i] -= (c * missing_lap_start_[i]) * particles_.velocity[i];
-        }
-    }
     Real max_move2 = 0;
     for (LocalIndex i = 0; i < n; ++i) {
         if (particles_.kind[i] == Kind::fluid) {
@@ -189,6 +191,7 @@ void Simulation::classify()
     sp.n0_lap = constants_.lattice.n0_lap;
     if (!single_layer_) {
         classify_surface(sp, neighbors_, particles_);
+        if (skip_dry_walls_) mark_wet_walls(neighbors_, particles_);   // bc/wet_walls.hpp
         return;
     }
     // Single-layer walls: fluid by eq. 26 (with the missing wall's PND unless
@@ -200,12 +203,16 @@ void Simulation::classify()
 }
 
 void Simulation::mark_unknowns(std::vector<std::uint8_t>& active,
-                               std::vector<std::uint8_t>& dirichlet) const
+                               std::vector<std::uint8_t>& dirichlet)
 {
     // Unknowns: non-surface fluid and wall particles (single-layer: only wall particles with
     // fluid near, eq. 28-29). Dirichlet: surface particles. Dummies supply PND only and are
-    // left out of the Laplacian, as are dry single-layer wall particles.
+    // left out of the Laplacian, as are dry single-layer wall particles. Dry dummy-rows wall
+    // particles (no fluid within r_e,lap, solver.dry_wall_rows: skip) are Dirichlet whatever
+    // the surface test says, and get no row (kDirichletNoRow, see solve_pressure).
+    const LocalIndex n = particles_.n_local();
     const LocalIndex nt = particles_.n_total();
+    long dry = 0, dropped = 0;
     active.assign(static_cast<std::size_t>(nt), 0);
     dirichlet.assign(static_cast<std::size_t>(nt), 0);
     for (LocalIndex i = 0; i < nt; ++i) {
@@ -219,11 +226,24 @@ void Simulation::mark_unknowns(std::vector<std::uint8_t>& active,
             const bool surface = f & flag::surface;
             active[i] = takes_part && !surface;
             dirichlet[i] = takes_part && surface;
+            if (dry_wall(i)) {
+                if (i < n) {
+                    ++dry;
+                    dropped += active[i];
+                }
+                active[i] = 0;
+                dirichlet[i] = 1;
+            }
         }
         if (inlet_in_ppe(k, f)) {   // the innermost inlet row (bc/inlet.hpp)
             active[i] = !(f & flag::surface);
             dirichlet[i] = !active[i];
         }
+    }
+    if (skip_dry_walls_) {
+        ++dry_solves_;
+        dry_walls_ += dry;
+        dry_unknowns_ += dropped;
     }
 }
 
@@ -246,7 +266,7 @@ bool Simulation::solve_pressure(Real dt, StepReport& report)
         for (LocalIndex i = 0; i < n; ++i) {
             if (active[i]) particles_.flags[i] |= flag::active;
             else particles_.flags[i] &= static_cast<std::uint8_t>(~flag::active);
-            if (dirichlet[i]) roles_[i] = kDirichlet;
+            if (dirichlet[i]) roles_[i] = dry_wall(i) ? kDirichletNoRow : kDirichlet;
         }
         std::vector<char> act(static_cast<std::size_t>(n));
         for (LocalIndex i = 0; i < n; ++i) act[i] = active[i];

@@ -59,3 +59,13 @@ set(REGRESS_SPILLWAY ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regress_s
 add_test(NAME regression_spillway_summary COMMAND ${REGRESS_SPILLWAY} spillway_summary)
 set_tests_properties(regression_spillway_summary PROPERTIES LABELS regression TIMEOUT 300
                      PROCESSORS 2)
+
+# --- skipped stages (issue 7 item 4; tests/regression/regress_skips.py) -------------------------
+set(REGRESS_SKIPS ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regress_skips.py
+    --exe $<TARGET_FILE:mpsflow_exe> --mpirun ${MPIEXEC_EXECUTABLE}
+    --work ${CMAKE_BINARY_DIR}/regression)
+foreach(check dry_walls pipeline)
+  add_test(NAME regression_skips_${check} COMMAND ${REGRESS_SKIPS} ${check})
+  set_tests_properties(regression_skips_${check} PROPERTIES LABELS regression TIMEOUT 600)
+endforeach()
+set_tests_properties(regression_skips_dry_walls PROPERTIES PROCESSORS 2)

@@ -30,8 +30,9 @@ constexpr std::uint8_t active = 1u << 1;    ///< has a PPE unknown this step
 constexpr std::uint8_t near_fluid = 1u << 2;///< wall particle with fluid within r_e (f(i) = 1)
 constexpr std::uint8_t inlet_ppe = 1u << 3; ///< innermost inlet row (enters the PPE)
 constexpr std::uint8_t penetrated = 1u << 4;///< fluid particle that was once found behind a wall
+constexpr std::uint8_t wet = 1u << 5;       ///< dummy-rows wall particle with fluid within r_e,lap
 /// Bits recomputed every step by the free-surface / activity classification.
-constexpr std::uint8_t per_step = surface | active | near_fluid;
+constexpr std::uint8_t per_step = surface | active | near_fluid | wet;
 } // namespace flag
 
 } // namespace mpsflow

@@ -32,6 +32,7 @@
 #include "mpsflow/ppe/pressure_solver.hpp"
 #include "mpsflow/time/ppe_source_history.hpp"
 #include "mpsflow/time/open_boundaries.hpp"
+#include "mpsflow/time/pipeline.hpp"
 
 namespace mpsflow {
 
@@ -55,6 +56,14 @@ struct StepSnapshot {
     Real time = 0;
     long step_count = 0;
     OpenBoundaries open;    ///< inlet distances, next id, totals, discharge meters
+};
+
+/// Dry wall particles of dummy-rows walls (bc/wet_walls.hpp) over the solves since the run
+/// (re)started, all ranks.
+struct DryWallCounts {
+    long solves = 0;           ///< PPE solves counted
+    long dry = 0;              ///< dry wall particles given no row, summed over the solves
+    long unknowns_dropped = 0; ///< of those, the ones the free-surface test made unknowns
 };
 
 /// What the last step did, for the progress line and the summary.
@@ -126,13 +135,26 @@ class Simulation {
     const OpenBoundaries& open_boundaries() const { return open_; }
     bool has_open_boundaries() const { return open_.any(); }
 
+    /// The stages this case runs and the ones it skips, with the reason (time/pipeline.hpp).
+    Pipeline pipeline() const;
+    /// Collective: dry wall particles left out of the PPE (solver.dry_wall_rows: skip).
+    DryWallCounts dry_wall_counts() const;
+
   private:
     void refresh_decomposition();
     void start_of_step_pnd();
+    void viscosity();
     void predictor(Real dt);
     void classify();
+    /// A dummy-rows wall particle with no fluid within r_e,lap while solver.dry_wall_rows is
+    /// skip (flags current, also on ghosts): no PPE row, P = 0 (bc/wet_walls.hpp).
+    bool dry_wall(LocalIndex i) const
+    {
+        return skip_dry_walls_ && particles_.kind[i] == Kind::wall &&
+               !(particles_.flags[i] & flag::wet);
+    }
     void mark_unknowns(std::vector<std::uint8_t>& active,
-                       std::vector<std::uint8_t>& dirichlet) const;
+                       std::vector<std::uint8_t>& dirichlet);
     /// Single-layer walls with scheme.missing_wall = all (source, gradient, viscous term).
     bool missing_everywhere() const
     {
@@ -167,7 +189,7 @@ class Simulation {
     Halo halo_;
     Rebalancer rebalancer_;     ///< when to re-partition (parallel/rebalance.hpp)
     NeighborList neighbors_;
-    NeighborList start_list_;   ///< at r^n, for n^t (single-layer source)
+    NeighborList start_list_;   ///< at r^n: for n^t and the viscous term
     std::unique_ptr<PressureSolver> solver_;
     StageTimers timers_;
 
@@ -176,6 +198,9 @@ class Simulation {
     long step_count_ = 0;
     bool viscous_ = false;
     bool has_dummies_ = false;
+    bool has_walls_ = false;
+    bool skip_dry_walls_ = false; ///< dummy-rows walls and solver.dry_wall_rows: skip
+    long dry_solves_ = 0, dry_walls_ = 0, dry_unknowns_ = 0; ///< this rank's DryWallCounts
     bool single_layer_ = false; ///< scheme.wall == single-layer
     bool start_pnd_ = false;    ///< the source needs n^t: start_list_ at r^n
     bool smoothing_ = false;    ///< scheme.xsph_eps > 0
