@@ -12,7 +12,9 @@
 // a wall particle has n = 0.68 n0 on a straight wall, 0.93 n0 in the concave corner, both below
 // beta1 n0 = 0.97 n0), but
 // no row of its own, also in the particles layout of a reused preconditioner, which otherwise
-// keeps a diagonal-only row for every Dirichlet particle.
+// keeps a diagonal-only row for every Dirichlet particle. Measured (docs/benchmarks_skips.md):
+// no saving in the default layout (the matrix is the same), and with a reused preconditioner a
+// loss, because a wall particle that turns wet gains a row and forces an AMG rebuild.
 #include "mpsflow/neighbor/neighbor_list.hpp"
 #include "mpsflow/particles/particles.hpp"
 
