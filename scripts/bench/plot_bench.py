@@ -72,7 +72,7 @@ def completed_points(rows, case, column, absolute):
 
 def plot_case(plt, rows, case, path):
     panels = PANELS[case]
-    fig, axes = plt.subplots(1, len(panels), figsize=(5.6 * len(panels), 4.8))
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.6 * len(panels) + 1.8, 4.8))
     for ax, (column, label, absolute) in zip(axes, panels):
         pts = completed_points(rows, case, column, absolute)
         for c, e, r in pts:
@@ -97,7 +97,7 @@ def plot_case(plt, rows, case, path):
     handles += [plt.Line2D([], [], ls='', marker=m, color='k', label='l0 = %g m' % l0) for l0, m in MARKERS.items()]
     handles += [plt.Line2D([], [], ls='', marker='o', color='k', mfc='none',
                            label='hollow: Wendland kernel')]
-    axes[-1].legend(handles=handles, fontsize=7, loc='best')
+    axes[-1].legend(handles=handles, fontsize=7, loc='upper left', bbox_to_anchor=(1.02, 1.0))
     fig.suptitle({'hydrostatic': 'Hydrostatic tank, 0.5 s', 'dambreak': 'Dam break to T = 3'}[case])
     fig.tight_layout()
     fig.savefig(path, dpi=130)
