@@ -239,6 +239,8 @@ void write_run_control(Writer& w, const CaseConfig& c)
     w.begin_map("initial");
     w.text("pressure",
            c.initial.pressure == InitialConfig::Pressure::zero ? "zero" : "hydrostatic");
+    w.real("jitter", c.initial.jitter);
+    w.integer("seed", c.initial.seed);
     w.end_map();
     w.begin_map("output");
     w.real("interval", c.output.interval);

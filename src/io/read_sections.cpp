@@ -62,6 +62,8 @@ void read_initial(const MapReader& top, InitialConfig& out)
     const MapReader m = top.map("initial");
     out.pressure = m.choice("pressure") == "hydrostatic" ? InitialConfig::Pressure::hydrostatic
                                                          : InitialConfig::Pressure::zero;
+    out.jitter = m.real("jitter");
+    out.seed = m.integer("seed");
 }
 
 void read_output(const MapReader& top, const std::string& name, OutputConfig& out)

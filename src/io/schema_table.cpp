@@ -259,6 +259,11 @@ void declare_initial_output(std::vector<D>& v)
     v.push_back(D("initial", T::map, "", "", "initial state"));
     v.push_back(D("initial.pressure", T::choice, "zero", "", "initial fluid pressure")
                     .one_of({"zero", "hydrostatic"}));
+    v.push_back(D("initial.jitter", T::real, "0", "l0",
+                  "random displacement of each fluid particle, uniform in [-a, a) per axis; 0 = off")
+                    .in(closed(0, 0.4)));
+    v.push_back(D("initial.seed", T::integer, "1", "", "seed of the jitter's random numbers")
+                    .in(closed(0, 1e15)));
     v.push_back(D("output", T::map, "", "", "frames, checkpoints, progress"));
     v.push_back(D("output.interval", T::real, "0", "s",
                   "simulated time between frames; 0 = first and last only")

@@ -6,6 +6,7 @@
 #include "mpsflow/bc/wall_threshold.hpp"
 #include "mpsflow/core/error.hpp"
 #include "mpsflow/core/log.hpp"
+#include "mpsflow/geometry/jitter.hpp"
 #include "mpsflow/geometry/scene.hpp"
 #include "mpsflow/geometry/wall_offset.hpp"
 #include "mpsflow/geometry/wall_sampling.hpp"
@@ -92,6 +93,9 @@ void Simulation::initialise()
     }
     if (config_.initial.pressure == InitialConfig::Pressure::hydrostatic)
         set_hydrostatic(scene.particles, config_);
+    // after the hydrostatic pressure, which is taken from the lattice's columns
+    jitter_fluid(scene.particles, config_.initial.jitter * constants_.l0,
+                 static_cast<std::uint64_t>(config_.initial.seed));
     time_ = 0;
     setup_open_boundaries(geometry, scene.particles);   // time/open_boundaries.hpp
 

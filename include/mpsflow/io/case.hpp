@@ -28,6 +28,8 @@ struct TimeConfig {
 struct InitialConfig {
     enum class Pressure { zero, hydrostatic };
     Pressure pressure = Pressure::zero;
+    Real jitter = 0.0;              ///< random displacement of the fluid lattice [l0]; 0 = off
+    long long seed = 1;             ///< seed of the jitter's generator
 };
 
 struct OutputConfig {

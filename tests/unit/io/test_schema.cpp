@@ -105,6 +105,8 @@ TEST(Schema, DefaultsEqualTheStructDefaults)
     EXPECT_EQ(c.time.dt_min, d.time.dt_min);
     EXPECT_EQ(c.time.viscous_number, d.time.viscous_number);
     EXPECT_EQ(c.initial.pressure, d.initial.pressure);
+    EXPECT_EQ(c.initial.jitter, d.initial.jitter);
+    EXPECT_EQ(c.initial.seed, d.initial.seed);
     EXPECT_EQ(c.output.interval, d.output.interval);
     EXPECT_EQ(c.output.fields, d.output.fields);
     EXPECT_EQ(c.output.checkpoint_interval, d.output.checkpoint_interval);
