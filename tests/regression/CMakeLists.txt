@@ -59,3 +59,10 @@ set(REGRESS_SPILLWAY ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regress_s
 add_test(NAME regression_spillway_summary COMMAND ${REGRESS_SPILLWAY} spillway_summary)
 set_tests_properties(regression_spillway_summary PROPERTIES LABELS regression TIMEOUT 300
                      PROCESSORS 2)
+
+# --- stability suite, short version (issue 7; tests/regression/regress_stability.py) -----------
+set(REGRESS_STAB ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regress_stability.py
+    --exe $<TARGET_FILE:mpsflow_exe> --mpirun ${MPIEXEC_EXECUTABLE}
+    --work ${CMAKE_BINARY_DIR}/regression)
+add_test(NAME regression_stability_jitter COMMAND ${REGRESS_STAB} stability_jitter)
+set_tests_properties(regression_stability_jitter PROPERTIES LABELS regression TIMEOUT 300)
