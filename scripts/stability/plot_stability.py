@@ -4,8 +4,9 @@
     python3 scripts/stability/plot_stability.py [--work /tmp/stab/runs]
         [--out docs/figures/stability]
 
-tank20.png: probe A over rho g (h - 0.02 m) and the free surface minus h against time, one line
-per run of the tank20 part (20 ms running mean, the filter of mpsflow_metrics.noise).
+tank20.png: probe A over rho g (h - 0.02 m) and the free surface minus h against time (0.2 s
+running means, to show drift rather than noise), one line per run of the tank20 part that
+reached 2 s; the runs that stopped earlier are listed in docs/stability.md.
 """
 import argparse
 import glob
@@ -50,12 +51,16 @@ def main():
         ref, h = metrics.hydrostatic_reference(1000.0, 9.81, s['particles']['fluid_initial'],
                                                0.01, 0.4, 0.02)
         t = pr['time']
+        if not t or t[-1] < 2.0:
+            continue
         label = os.path.basename(d)[len('tank20_'):]
-        ax1.plot(t, [v / ref for v in running_mean(t, pr['A'])], lw=0.8, label=label)
-        ax2.plot(t, [1000 * (v - h) for v in pr['surface']], lw=0.8, label=label)
-    ax1.set_ylabel('probe A / ρg(h − 0.02 m), 20 ms mean')
-    ax1.set_ylim(0.8, 1.2)
-    ax2.set_ylabel('free surface at x = 0.201 m − h [mm]')
+        ax1.plot(t, [v / ref for v in running_mean(t, pr['A'], 0.2)], lw=0.9, label=label)
+        ax2.plot(t, [1000 * (v - h) for v in running_mean(t, pr['surface'], 0.2)], lw=0.9,
+                 label=label)
+    ax1.set_ylabel('probe A / ρg(h − 0.02 m), 0.2 s mean')
+    ax1.set_ylim(0.9, 1.1)
+    ax2.set_ylabel('free surface at x = 0.201 m − h [mm], 0.2 s mean')
+    ax2.set_ylim(-15, 15)
     ax2.set_xlabel('t [s]')
     ax1.legend(fontsize=7, ncol=2)
     for ax in (ax1, ax2):

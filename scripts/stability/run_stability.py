@@ -6,8 +6,9 @@
         [--results docs/figures/stability]
 
 Parts (docs/stability.md says what each measures and what "stable" means):
-  courant    dam break, l0 = 8 mm, 1 s, walls raised to 1.5 m: geometric bisection of the largest
-             stable time.courant (scheme.acoustic_courant for the acoustic schemes)
+  courant    dam break, l0 = 8 mm, 1 s, walls raised to 1.5 m, dt_max 5 ms: 4 steps of geometric
+             bisection of the largest stable time.courant in [0.025, 1.6] (for the acoustic
+             schemes scheme.acoustic_courant in [0.25, 1])
   tank20     hydrostatic tank, l0 = 10 mm, time.dt 2 ms, 20 s: the preset as it is, and with
              scheme.negative_pressure clamp
   jitter     the tank with initial.jitter 0.2 l0 (seed 1), 2 s, dt 2 ms, clamp
@@ -100,7 +101,9 @@ def dambreak_trial(args, scheme, value):
 def courant_part(args):
     out = []
     for scheme in args.schemes:
-        lo, hi = (0.0625, 4.0) if scheme in ACOUSTIC else (0.025, 1.6)
+        # geometric bisection from the middle: 0.2 = the dam-break case's courant; 0.5 = the
+        # quasi-compressible preset's acoustic_courant (scheme.acoustic_courant is at most 1)
+        lo, hi = (0.25, 1.0) if scheme in ACOUSTIC else (0.025, 1.6)
         trials = []
         good, bad = None, None
         a, b = lo, hi
@@ -131,6 +134,11 @@ def tank_record(args, r, sets, t_window):
                 'close_pairs_max': fig.get('close_pairs_max'), 'y_max': fig.get('y_max'),
                 'pnd_last': fig.get('pnd_last'),
                 'flying': sum(1 for fr in fig['frames'] if fr['y_max'] > h + 3 * l0)})
+    walls = [sm.wall_column_excess(p, l0, 0.4) for p in sm.frame_paths(r['dir'])]
+    if walls:
+        worst = max(walls, key=lambda w: w[1])
+        rec.update({'wall_excess_max': worst[1], 'wall_excess_max_t': worst[0],
+                    'wall_excess_last': walls[-1][1]})
     pr = metrics.read_probes(r['dir'])
     t = pr['time']
     t_end = t[-1] if t else 0.0
@@ -152,8 +160,8 @@ def tank_record(args, r, sets, t_window):
     return rec
 
 
-def tank_sets(scheme, end, extra):
-    return ['scheme=' + scheme, 'time.dt=0.002', 'time.end=%g' % end] + extra
+def tank_sets(scheme, end, extra, dt=0.002):
+    return ['scheme=' + scheme, 'time.dt=%g' % dt, 'time.end=%g' % end] + extra
 
 
 def tank20_part(args):
@@ -163,11 +171,14 @@ def tank20_part(args):
         if scheme not in ACOUSTIC:   # their presets clamp already
             variants.append(('clamp', ['scheme.negative_pressure=clamp']))
         for tag, extra in variants:
-            sets = tank_sets(scheme, args.tank_end, ['output.interval=0.5'] + extra)
-            r = sr.run(args.exe, args.work, 'tank20_%s_%s' % (scheme, tag),
-                       'cases/hydrostatic/hydrostatic.yaml', sets)
+            sets = tank_sets(scheme, args.tank_end, ['output.interval=0.5'] + extra, args.tank_dt)
+            name = 'tank20_%s_%s' % (scheme, tag)
+            if args.tank_dt != 0.002:
+                name += '_dt%g' % args.tank_dt
+            r = sr.run(args.exe, args.work, name, 'cases/hydrostatic/hydrostatic.yaml', sets)
             rec = tank_record(args, r, sets, None)
-            rec.update({'scheme': scheme, 'variant': tag})
+            rec.update({'scheme': scheme, 'variant': tag if args.tank_dt == 0.002 else
+                        '%s, dt %g ms' % (tag, 1000 * args.tank_dt)})
             out.append(rec)
             save(args, 'tank20', out)
     return out
@@ -235,6 +246,9 @@ def spillway_part(args):
             pr = metrics.read_probes(r['dir'])
             t = pr['time']
             crest = sorted(k for k in pr if k.startswith('crest.'))
+            # over the whole run after the first 0.1 s (a stopped run has no window)
+            run_lows = [v for k in crest for tt, v in zip(t, pr[k]) if tt >= 0.1 and v == v]
+            rec['crest_min_run'] = min(run_lows) if run_lows else float('nan')
             if t and t[-1] >= window[1] - 1e-6:
                 means = {k: metrics.noise(t, pr[k], *window)['mean'] for k in crest}
                 lows = {k: min(v for tt, v in zip(t, pr[k]) if window[0] <= tt <= window[1])
@@ -284,6 +298,7 @@ def main():
     ap.add_argument('--spillway-schemes', nargs='+', default=['single-layer'], choices=SCHEMES)
     ap.add_argument('--jitter', nargs='+', type=float, default=[0.2])
     ap.add_argument('--tank-end', type=float, default=20.0)
+    ap.add_argument('--tank-dt', type=float, default=0.002, help='tank20 step (default 2 ms)')
     args = ap.parse_args()
     args.exe = os.path.abspath(args.exe)
     for part in args.only:

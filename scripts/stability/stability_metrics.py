@@ -70,6 +70,23 @@ def frame_figures(path, n0, l0):
     }
 
 
+def wall_column_excess(path, l0, width):
+    """The tank's free surface at its side walls: the highest fluid particle of the two lattice
+    columns next to either wall (x in [0, 2 l0) or (width - 2 l0, width]) minus the median of
+    the column tops over the middle half of the tank [m]. Returns (time, excess)."""
+    with h5py.File(path, 'r') as f:
+        t = float(f.attrs['time'])
+        xy = f['position'][:][f['kind'][:] == FLUID]
+    n = int(round(width / l0))
+    col = np.clip(np.floor(xy[:, 0] / l0).astype(int), 0, n - 1)
+    tops = np.full(n, np.nan)
+    for i in range(n):
+        if (col == i).any():
+            tops[i] = xy[col == i, 1].max()
+    sides = tops[[0, 1, n - 2, n - 1]]
+    return t, float(np.nanmax(sides) - np.nanmedian(tops[n // 4: 3 * n // 4]))
+
+
 def run_figures(run_dir, n0, l0, every=1):
     paths = frame_paths(run_dir)
     if not paths:
