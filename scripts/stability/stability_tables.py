@@ -55,6 +55,8 @@ def courant(results):
         key = 'C_a' if s['key'] == 'scheme.acoustic_courant' else 'C'
         best = num(s['largest_stable'], '%.3g') if s['largest_stable'] else \
             '< %.3g' % min(t['value'] for t in s['trials'])
+        if s['largest_stable'] and not s['smallest_unstable']:
+            best = '≥ %.3g' % s['largest_stable']
         trials = '; '.join('%.3g: %s' % (t['value'], 'stable' if t['stable'] else t['why'])
                            for t in sorted(s['trials'], key=lambda t: t['value']))
         good = [t for t in s['trials'] if t['stable']]
@@ -69,7 +71,9 @@ def courant(results):
 
 def tank(results, part):
     rows = []
-    for r in load(results, part):
+    order = lambda r: (SCHEMES.index(r['scheme']), 'clamp' in r['run'], 'dt' in r['run'],
+                       r.get('jitter', 0))
+    for r in sorted(load(results, part), key=order):
         tag = r.get('variant', 'jitter %g' % r.get('jitter', 0))
         rows.append(['`%s`' % r['scheme'], tag, outcome(r), r['penetrations'], r['leaked'],
                      num(1000 * r.get('surface_drift', float('nan')), '%+.2f'),
@@ -159,6 +163,8 @@ def overview(results):
             key = 'C_a ' if c['key'] == 'scheme.acoustic_courant' else ''
             cc = key + ('%.3g' % c['largest_stable'] if c['largest_stable'] else
                         '< %.3g' % min(t['value'] for t in c['trials']))
+            if c['largest_stable'] and not c['smallest_unstable']:
+                cc = key + '≥ %.3g' % c['largest_stable']
         acoustic = sch in ('quasi-compressible', 'wc-mps')
         rows.append(['`%s`' % sch, cc, brief(tank.get((sch, 'preset'))),
                      '(= preset)' if acoustic else brief(tank.get((sch, 'clamp'))),
