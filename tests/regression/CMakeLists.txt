@@ -69,3 +69,10 @@ foreach(check dry_walls pipeline)
   set_tests_properties(regression_skips_${check} PROPERTIES LABELS regression TIMEOUT 600)
 endforeach()
 set_tests_properties(regression_skips_dry_walls PROPERTIES PROCESSORS 2)
+
+# --- stability suite, short version (issue 7; tests/regression/regress_stability.py) -----------
+set(REGRESS_STAB ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regress_stability.py
+    --exe $<TARGET_FILE:mpsflow_exe> --mpirun ${MPIEXEC_EXECUTABLE}
+    --work ${CMAKE_BINARY_DIR}/regression)
+add_test(NAME regression_stability_jitter COMMAND ${REGRESS_STAB} stability_jitter)
+set_tests_properties(regression_stability_jitter PROPERTIES LABELS regression TIMEOUT 300)
