@@ -11,33 +11,14 @@ A / B of the medians. CPU time is the figure to trust on a loaded machine (a pre
 time grows, its CPU time much less); both are printed, with the load average.
 """
 import argparse
-import json
 import os
 import statistics
-import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-
-
-def run_once(exe, case, scheme, sets, out):
-    cmd = [exe, 'run', case, '--out', out, '--overwrite', '--set', 'scheme=' + scheme]
-    for s in sets:
-        cmd += ['--set', s]
-    env = dict(os.environ, OMP_NUM_THREADS='1')
-    os.makedirs(out, exist_ok=True)
-    log = out.rstrip('/') + '.log'   # a file, not a pipe: a full pipe would block the run
-    with open(log, 'w') as f:
-        p = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, env=env)
-        _, status, usage = os.wait4(p.pid, 0)
-    code = os.waitstatus_to_exitcode(status)
-    if code != 0:
-        with open(log) as f:
-            raise SystemExit('%s\nexit %d: %s' % (' '.join(cmd), code, f.read()[-2000:]))
-    with open(os.path.join(out, 'summary.json')) as f:
-        s = json.load(f)
-    return s, usage.ru_utime + usage.ru_stime
+sys.path.insert(0, HERE)
+import ab_runner  # noqa: E402  (one CPU-timed run, shared with bench_skips.py)
 
 
 def main():
@@ -55,7 +36,8 @@ def main():
     for r in range(args.repeat):
         for scheme in args.schemes:
             out = os.path.join(args.work, scheme)
-            s, cpu = run_once(args.exe, args.case, scheme, args.sets, out)
+            s, cpu, _ = ab_runner.run_once(args.exe, args.case, out,
+                                           ['scheme=' + scheme] + list(args.sets))
             res[scheme]['wall'].append(s['wall_time_s'])
             res[scheme]['cpu'].append(cpu)
             res[scheme]['summary'] = s
