@@ -29,6 +29,9 @@ sys.path.insert(0, HERE)
 import bench_measures as bm  # noqa: E402
 import rows_csv  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(HERE))
+from mpsflow_cli import version  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(HERE))
 
 SCHEMES = ['original', 'single-layer', 'single-layer-paper', 'khayyer-gotoh',
@@ -80,10 +83,6 @@ def command(exe, run):
             '--set', 'scheme=%s' % preset, '--set', 'scheme.kernel=%s' % run['kernel'],
             '--set', 'spacing=%g' % run['l0'], '--set', 'time.end=%.6g' % cfg['end'],
             '--set', 'output.interval=%.6g' % cfg['end']] + extra
-
-
-def version(exe):
-    return subprocess.run([exe, '--version'], capture_output=True, text=True).stdout.strip()
 
 
 def execute(exe, run, work):

@@ -6,30 +6,14 @@ request (executable version, case, --set list) is unchanged and the run finished
 import json
 import os
 import subprocess
+import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 MPIRUN = os.path.join(ROOT, 'scripts', 'mpirun.sh')
-
-
-def env():
-    return dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT='1', OMPI_ALLOW_RUN_AS_ROOT_CONFIRM='1')
-
-
-def version(exe):
-    return subprocess.run([exe, '--version'], capture_output=True, text=True,
-                          env=env()).stdout.strip()
-
-
-def check_json(exe, case, sets):
-    cmd = [exe, 'check', os.path.join(ROOT, case), '--json']
-    for s in sets:
-        cmd += ['--set', s]
-    p = subprocess.run(cmd, capture_output=True, text=True, env=env())
-    if p.returncode != 0:
-        raise SystemExit('%s\nexit %d: %s' % (' '.join(cmd), p.returncode, p.stderr.strip()))
-    return json.loads(p.stdout)
+sys.path.insert(0, os.path.join(ROOT, 'scripts'))
+from mpsflow_cli import check_json, env, version  # noqa: E402,F401  (sr.check_json in run_stability.py)
 
 
 def guard_message(log_path):

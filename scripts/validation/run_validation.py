@@ -30,20 +30,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import validation_plan as plan  # noqa: E402
 
-
-def mpsflow_env():
-    return dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT='1', OMPI_ALLOW_RUN_AS_ROOT_CONFIRM='1')
-
-
-def check_json(exe, case, sets):
-    """`mpsflow check CASE --json --set ...` as a dict (raises on a non-zero exit)."""
-    cmd = [exe, 'check', os.path.join(plan.ROOT, case), '--json']
-    for s in sets:
-        cmd += ['--set', s]
-    p = subprocess.run(cmd, capture_output=True, text=True, env=mpsflow_env())
-    if p.returncode != 0:
-        raise SystemExit('%s\nexit %d: %s' % (' '.join(cmd), p.returncode, p.stderr.strip()))
-    return json.loads(p.stdout)
+sys.path.insert(0, plan.SCRIPTS)
+from mpsflow_cli import check_json, env as mpsflow_env  # noqa: E402
 
 
 def single_layer_xsph(exe):
