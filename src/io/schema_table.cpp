@@ -334,8 +334,9 @@ void declare_solver_guards(std::vector<D>& v)
     v.push_back(D("solver.options_file", T::string, "", "",
                   "PETSc options file, as written (relative kept)")
                     .note("none"));
-    v.push_back(D("solver.dry_wall_rows", T::choice, "skip", "",
-                  "dummy-rows walls: no PPE row for wall particles without fluid within r_e,lap")
+    v.push_back(D("solver.dry_wall_rows", T::choice, "keep", "",
+                  "dummy-rows walls, wall particles without fluid within r_e,lap: "
+                  "skip = no PPE row, keep = the free-surface test's role")
                     .one_of({"skip", "keep"}));
     v.push_back(D("guards", T::map, "", "", "run-time checks"));
     v.push_back(D("guards.leak", T::choice, "warn", "", "on fluid leaking through a wall")

@@ -64,7 +64,7 @@ struct SolverConfig {
     std::string options_file;       ///< optional PETSc options file (relative to the case)
     /// Dummy-rows wall particles with no fluid within r_e,lap: no PPE row, P = 0 (skip), or
     /// the roles of the free-surface test (keep) (bc/wet_walls.hpp).
-    bool keep_dry_wall_rows = false;
+    bool keep_dry_wall_rows = true;
 };
 
 struct GuardsConfig {

@@ -24,7 +24,7 @@ struct PipelineCase {
     bool smoothing = false;      ///< scheme.xsph_eps > 0
     bool collision = false;      ///< scheme.collision > 0
     bool explicit_eos = false;   ///< scheme.source: eos (no PPE)
-    bool keep_dry_wall_rows = false; ///< solver.dry_wall_rows: keep
+    bool keep_dry_wall_rows = true; ///< solver.dry_wall_rows: keep (the default)
 };
 
 struct Pipeline {

@@ -39,11 +39,16 @@ TEST(Pipeline, DamBreakOfTheOriginalSchemeSkipsWhatItDoesNotNeed)
     const Pipeline p = describe_pipeline(c);
     each_stage_once(p);
     EXPECT_EQ(p.stages, (std::vector<std::string>{"halo", "predictor", "neighbors", "pnd",
-                                                  "ppe_setup", "ppe_solve", "dummy_pressure",
-                                                  "corrector", "collision"}));
+                                                  "ppe_setup", "dry_wall_rows", "ppe_solve",
+                                                  "dummy_pressure", "corrector", "collision"}))
+        << "solver.dry_wall_rows: keep is the default";
     EXPECT_EQ(reason(p, "viscosity"), "physics.viscosity = 0");
     EXPECT_NE(reason(p, "neighbors_start").find("one neighbour list per step"), std::string::npos);
-    EXPECT_EQ(reason(p, "dry_wall_rows"), "solver.dry_wall_rows: skip");
+    c.keep_dry_wall_rows = false;
+    const Pipeline skipped = describe_pipeline(c);
+    each_stage_once(skipped);
+    EXPECT_FALSE(runs(skipped, "dry_wall_rows"));
+    EXPECT_EQ(reason(skipped, "dry_wall_rows"), "solver.dry_wall_rows: skip");
     EXPECT_EQ(reason(p, "open_boundaries"),
               "no geometry.inlets, geometry.outlets or discharge probes");
     EXPECT_EQ(reason(p, "smoothing"), "scheme.xsph_eps = 0");
