@@ -71,6 +71,10 @@ std::vector<WallPoint> sample_polyline(const WallSpec& spec, Real l0, int wall,
     const std::size_t m = pts.size();
     const std::size_t nseg = spec.closed ? m : m - 1;
     auto direction = [&](std::size_t k) { return pts[(k + 1) % m] - pts[k]; };
+    // An end segment of an open polyline with a corner at its other end is sampled at exactly
+    // l0 from that corner (the free end takes the remainder), so that a wall drawn around a
+    // fluid lattice stays on it after an offset lengthened the segment (see the header).
+    const bool ends_from_corner = !spec.closed && nseg >= 2;
     std::vector<WallPoint> out;
     for (std::size_t k = 0; k < nseg; ++k) {
         const Vec2 d = direction(k);
@@ -79,8 +83,15 @@ std::vector<WallPoint> sample_polyline(const WallSpec& spec, Real l0, int wall,
             out.push_back(turning_point(pts[k], direction((k + nseg - 1) % nseg), d, s, l0, wall));
         else
             out.push_back(straight_point(pts[k], d, s, wall));
-        for (long q = 1; q < n; ++q)
-            out.push_back(straight_point(pts[k] + d * (Real(q) / Real(n)), d, s, wall));
+        const Vec2 step = unit(d) * l0;
+        for (long q = 1; q < n; ++q) {
+            Vec2 at = pts[k] + d * (Real(q) / Real(n));
+            if (ends_from_corner && k == 0)
+                at = pts[1] - step * Real(n - q);   // from the corner back to the free start
+            else if (ends_from_corner && k + 1 == nseg)
+                at = pts[k] + step * Real(q);       // from the corner out to the free end
+            out.push_back(straight_point(at, d, s, wall));
+        }
     }
     if (!spec.closed)
         out.push_back(straight_point(pts[m - 1], direction(m - 2), s, wall));

@@ -169,10 +169,12 @@ def restart_sigterm(args):
     out = os.path.join(args.work, 'restart_sigterm')
     shutil.rmtree(out, ignore_errors=True)
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT='1', OMPI_ALLOW_RUN_AS_ROOT_CONFIRM='1')
-    end = 0.4
+    # Long enough that the signal, sent once probes.csv has 30 rows, lands well before the end
+    # on an idle machine too (0.4 s of simulated time once finished before it arrived).
+    end, interval = 2.0, 0.1
     cmd = [args.mpirun, '-n', '2', '--oversubscribe', args.exe, 'run', R.case('dambreak'),
            '--out', out, '--set', 'spacing=0.016', '--set', 'time.end=%g' % end,
-           '--set', 'output.interval=0.02']
+           '--set', 'output.interval=%g' % interval]
     print('+ ' + ' '.join(cmd), flush=True)
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     deadline = time.time() + 120
@@ -204,8 +206,9 @@ def restart_sigterm(args):
     times = [float(r['time']) for r in rows]
     R.check(all(b > a for a, b in zip(times, times[1:])),
             'probes.csv times strictly increase across the restart (%d rows)' % len(times))
-    R.check(len(frames(out)) == int(round(end / 0.02)) + 1,
-            'frames 0..%d, none duplicated or missing (%d)' % (round(end / 0.02), len(frames(out))))
+    R.check(len(frames(out)) == int(round(end / interval)) + 1,
+            'frames 0..%d, none duplicated or missing (%d)' % (round(end / interval),
+                                                               len(frames(out))))
 
 
 def restart_sigterm_direct(args):

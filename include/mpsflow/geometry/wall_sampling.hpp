@@ -3,11 +3,20 @@
 // INTERFACES.md "Particle lattice"), with the normal and the signed curvature the single-layer
 // wall treatment needs.
 //
-// Sampling rule (the same for every wall type): a piece of length L is divided into
-// n = max(1, round(L / l0)) equal intervals, so the spacing is L / n — exactly l0 when L is a
-// multiple of l0, and within l0 / (2 n) of it otherwise. The first particle is at the start.
+// Sampling rule: a piece of length L gets n = max(1, round(L / l0)) intervals. They are equal
+// (spacing L / n, exactly l0 when L is a multiple of l0, within l0 / (2 n) of it otherwise),
+// except on the end segments of an open polyline (below). The first particle is at the start.
 //   polyline  every segment is one piece, so every vertex is a particle; `closed` joins the
-//             last vertex to the first (the seam is not doubled).
+//             last vertex to the first (the seam is not doubled). On an open polyline of two
+//             or more segments, an end segment (a free end and a corner) is sampled at exactly
+//             l0 from its corner and the interval at the free end takes the remainder,
+//             L - (n - 1) l0 in [0.5, 1.5] l0. Why: a tank drawn around its fluid box,
+//             [[0, H], [0, 0], [W, 0], [W, H]] with offset 0.5, has side segments of
+//             H + 0.5 l0 after the offset; equal intervals would put the side-wall particles
+//             off the fluid's rows at a spacing of H / (H + 0.5 l0) l0 (0.989 l0 for the
+//             0.45 m tank at l0 = 10 mm), raising their PND 1.2 % above n0 and, through the
+//             PND source, the pressure of the first step by 5.2e-3 Pa s^2 / dt^2 at the bed
+//             (docs/stability.md, "The tank's start-up pulse").
 //   arc       one piece along the circle, angle_start -> angle_end in degrees (counter-clockwise
 //             if end > start, clockwise if end < start; |end - start| <= 360, a full circle is
 //             closed).

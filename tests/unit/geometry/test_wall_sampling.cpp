@@ -7,6 +7,7 @@
 #include "geometry_fixtures.hpp"
 #include "mpsflow/core/error.hpp"
 #include "mpsflow/geometry/curve_generators.hpp"
+#include "mpsflow/geometry/wall_offset.hpp"
 #include "mpsflow/geometry/wall_sampling.hpp"
 
 using namespace mpsflow;
@@ -56,17 +57,65 @@ TEST(WallSampling, PolylineSpacingIsExactWhenLengthsAreMultiples)
     EXPECT_NEAR(norm(pts[50].position - v2(0.2, 0.15)), 0, 1e-15);
 }
 
-TEST(WallSampling, PolylineSegmentsAreDividedIntoEqualIntervals)
+TEST(WallSampling, PolylineSegmentsBetweenCornersAreDividedIntoEqualIntervals)
 {
     const Real l0 = 0.01;
-    // 10.3 l0 -> 10 intervals of 1.03 l0; 4.6 l0 -> 5 intervals of 0.92 l0.
-    const auto pts = sample_wall(test::polyline({v2(0, 0), v2(0.103, 0), v2(0.103, 0.046)}), l0);
-    ASSERT_EQ(pts.size(), 16u);
-    for (std::size_t k = 1; k <= 10; ++k)
-        EXPECT_NEAR(norm(pts[k].position - pts[k - 1].position), 0.0103, 1e-12);
-    for (std::size_t k = 11; k <= 15; ++k)
-        EXPECT_NEAR(norm(pts[k].position - pts[k - 1].position), 0.0092, 1e-12);
-    EXPECT_NEAR(norm(pts[10].position - v2(0.103, 0)), 0, 1e-15);
+    // Middle segment 10.3 l0 between two corners -> 10 intervals of 1.03 l0. End segments
+    // 4.6 l0 -> 5 intervals: 4 of exactly l0 from the corner, 0.6 l0 at the free end.
+    const auto pts = sample_wall(
+        test::polyline({v2(0, 0.046), v2(0, 0), v2(0.103, 0), v2(0.103, 0.046)}), l0);
+    ASSERT_EQ(pts.size(), 21u);
+    EXPECT_NEAR(norm(pts[1].position - pts[0].position), 0.006, 1e-12);
+    for (std::size_t k = 2; k <= 5; ++k)
+        EXPECT_NEAR(norm(pts[k].position - pts[k - 1].position), l0, 1e-12) << k;
+    EXPECT_NEAR(norm(pts[5].position - v2(0, 0)), 0, 1e-15);
+    for (std::size_t k = 6; k <= 15; ++k)
+        EXPECT_NEAR(norm(pts[k].position - pts[k - 1].position), 0.0103, 1e-12) << k;
+    EXPECT_NEAR(norm(pts[15].position - v2(0.103, 0)), 0, 1e-15);
+    for (std::size_t k = 16; k <= 19; ++k)
+        EXPECT_NEAR(norm(pts[k].position - pts[k - 1].position), l0, 1e-12) << k;
+    EXPECT_NEAR(norm(pts[20].position - pts[19].position), 0.006, 1e-12);
+    EXPECT_NEAR(norm(pts[20].position - v2(0.103, 0.046)), 0, 1e-15);
+}
+
+TEST(WallSampling, SingleOpenSegmentIsDividedIntoEqualIntervals)
+{
+    const Real l0 = 0.01;
+    const auto pts = sample_wall(test::polyline({v2(0, 0), v2(0.103, 0)}), l0);
+    ASSERT_EQ(pts.size(), 11u);
+    expect_spacing(pts, 0.0103, 1e-9);   // two free ends: no corner to measure from
+}
+
+TEST(WallSampling, OffsetTankWallStaysOnTheFluidLattice)
+{
+    // The hydrostatic case: fluid box [0, 0.4] x [0, 0.3] (particles at 0.005 + k l0), walls
+    // drawn on its outline up to 0.45 m with offset 0.5. After the offset the side segments
+    // are 45.5 l0 long; the side-wall particles must still sit on the fluid's rows, l0 apart.
+    const Real l0 = 0.01;
+    GeometrySpec g;
+    WallSpec w = test::tank_wall(0, 0.4, 0, 0.45);
+    w.offset = 0.5;
+    g.walls.push_back(w);
+    const GeometrySpec resolved = resolve_offsets(g, l0);
+    const auto pts = sample_wall(resolved.walls[0], l0);
+    std::size_t on_lattice = 0, side = 0;
+    for (std::size_t k = 1; k < pts.size(); ++k) {
+        const Vec2 p = pts[k].position;
+        const bool free_end_interval = k == 1 || k + 1 == pts.size();
+        if (!free_end_interval) {
+            EXPECT_NEAR(norm(p - pts[k - 1].position), l0, 1e-12) << k;
+        }
+    }
+    for (const WallPoint& q : pts) {
+        const Vec2 p = q.position;
+        if (std::abs(p[0] + 0.005) > 1e-12 && std::abs(p[0] - 0.405) > 1e-12) continue;
+        if (p[1] > 0.44) continue;   // the free ends at 0.45 m
+        ++side;
+        const Real rows = (p[1] - 0.005) / l0;   // fluid rows at 0.005 + k l0; bed row at -0.005
+        if (std::abs(rows - std::round(rows)) < 1e-9) ++on_lattice;
+    }
+    EXPECT_EQ(side, 2u * 45u);   // y = -0.005 ... 0.435 on each side
+    EXPECT_EQ(on_lattice, side);
 }
 
 TEST(WallSampling, ClosedPolylineHasNoDoubledSeam)
