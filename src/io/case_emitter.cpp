@@ -92,6 +92,7 @@ void write_scheme(Writer& w, const SchemeConfig& s)
     w.text("source", to_string(s.source));
     w.real("relaxation", s.relaxation);
     w.real("gamma", s.gamma);
+    w.real("gamma_limit", s.gamma_limit);
     w.text("gradient", to_string(s.gradient));
     w.real("xsph_eps", s.xsph_eps);
     w.real("compressibility", s.compressibility);

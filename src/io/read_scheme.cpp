@@ -64,6 +64,7 @@ void apply_overrides(const MapReader& m, SchemeConfig& s)
                 SS::kondo_koshizuka, SS::eos});
     real("relaxation", s.relaxation);
     real("gamma", s.gamma);
+    real("gamma_limit", s.gamma_limit);
     set_choice(m, "gradient", s.gradient, {GradientScheme::original, GradientScheme::conservative});
     real("xsph_eps", s.xsph_eps);
     real("compressibility", s.compressibility);

@@ -130,6 +130,9 @@ void declare_scheme(std::vector<D>& v)
     comp("gamma", T::real, "",
          "density-invariance gamma (pnd-difference, tanaka-masunaga, kondo-koshizuka)")
         .in(closed(0, 1));
+    comp("gamma_limit", T::real, "",
+         "pnd-difference: largest |n^t - n0| / n0 the gamma term corrects; 0 = no limit")
+        .in(ge(0));
     comp("gradient", T::choice, "", "pressure gradient form")
         .one_of(names({GradientScheme::original, GradientScheme::conservative}));
     comp("xsph_eps", T::real, "", "XSPH-like velocity smoothing epsilon; 0 = off").in(closed(0, 1));

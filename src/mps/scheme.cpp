@@ -60,6 +60,13 @@ SchemeConfig scheme_preset(const std::string& name)
             s.surface = SurfaceCriterion::two_pnd_both;
             s.relaxation = 0.5;
             s.gamma = 0.1;
+            //  - gamma_limit 0.05: the density-invariance term is for slow drift (a lattice
+            //    at rest is within 1 % of n0). A particle pair pushed together by a 0.2 l0
+            //    jitter starts 10-50 % above n0, and gamma 0.1 of that, times rho / dt^2,
+            //    kicked a particle to 6 m/s in the third step (tank, dt = 2 ms, seeds 1-4).
+            //    Bounding the corrected error at 5 % lets all four seeds run 2 s
+            //    (docs/stability.md, "Jittered start").
+            s.gamma_limit = 0.05;
             s.xsph_eps = 0.05;
             s.missing_wall = MissingWall::all;
             // Where a case turns collisions on (violent flows), keep fluid 0.8 l0 from

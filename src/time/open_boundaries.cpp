@@ -8,6 +8,7 @@
 #include "mpsflow/bc/inlet.hpp"
 #include "mpsflow/bc/outlet.hpp"
 #include "mpsflow/core/error.hpp"
+#include "mpsflow/time/ppe_source.hpp"
 #include "mpsflow/time/simulation.hpp"
 #include "mpsflow/time/stage_scope.hpp"
 
@@ -139,7 +140,7 @@ void Simulation::inlet_source(Real dt, const std::vector<std::uint8_t>& active)
         const auto u = static_cast<std::size_t>(i);
         if (!active[u] || !inlet_in_ppe(particles_.kind[i], particles_.flags[i])) continue;
         const Real m = missing_start_.empty() ? 0.0 : missing_start_[u];
-        rhs_[u] += scale * sc.gamma * (pnd_start_[u] + m - n0) / n0;
+        rhs_[u] += scale * sc.gamma * density_error(pnd_start_[u] + m, n0, sc.gamma_limit);
     }
 }
 

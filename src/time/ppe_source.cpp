@@ -15,6 +15,12 @@ Real entry(const std::vector<Real>& v, LocalIndex i)
 
 } // namespace
 
+Real density_error(Real n, Real n0, Real limit)
+{
+    const Real e = (n - n0) / n0;
+    return limit > 0 ? std::clamp(e, -limit, limit) : e;
+}
+
 void ppe_source(const SourceParams& s, const Particles& p, const std::vector<std::uint8_t>& active,
                 const std::vector<Real>& n_start, const std::vector<Real>& missing_now,
                 const std::vector<Real>& missing_start, std::vector<Real>& rhs)
@@ -43,7 +49,7 @@ void ppe_source(const SourceParams& s, const Particles& p, const std::vector<std
             const Real corrected = std::max(s.n0 - change, 0.1 * s.n0);
             b = s.relaxation * change / corrected;
             if (p.kind[static_cast<std::size_t>(i)] == Kind::fluid)
-                b += s.gamma * (n_t + entry(missing_start, i) - s.n0) / s.n0;
+                b += s.gamma * density_error(n_t + entry(missing_start, i), s.n0, s.gamma_limit);
         }
         rhs[static_cast<std::size_t>(i)] = scale * b;
     }

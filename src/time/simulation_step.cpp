@@ -281,6 +281,7 @@ bool Simulation::solve_pressure(Real dt, StepReport& report)
         src.n0 = constants_.lattice.n0;
         src.relaxation = config_.scheme.relaxation;
         src.gamma = config_.scheme.gamma;
+        src.gamma_limit = config_.scheme.gamma_limit;
         src.missing_in_difference = missing_everywhere();
         static const std::vector<Real> none;
         if (!is_literature_source(src.source))

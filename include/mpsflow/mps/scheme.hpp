@@ -44,6 +44,9 @@ struct SchemeConfig {
     SourceScheme source = SourceScheme::pnd;
     Real relaxation = 0.2;  ///< alpha on the PND source
     Real gamma = 0.0;       ///< density-invariance coefficient
+    /// pnd-difference: the density-invariance term corrects at most this |n^t - n0| / n0 per
+    /// step (time/ppe_source.hpp density_error); 0 = no limit
+    Real gamma_limit = 0.0;
     GradientScheme gradient = GradientScheme::original;
     Real xsph_eps = 0.0;
     Real compressibility = 0.0; ///< artificial compressibility [1/Pa]; 0 = off

@@ -11,12 +11,16 @@
 //       D_i = n*_i - n^t_i                (+ m*_i - m^t_i with scheme.missing_wall = all)
 //       b_i = alpha rho / dt^2 D_i / <n^t_i>_corrected,   <n^t_i>_corrected = n^t_i + (n0 - n*_i)
 //             (with the missing-wall terms when they are in D_i: n0 - D_i in both cases)
-//           + gamma rho / dt^2 (n^t_i + m^t_i - n0) / n0      on fluid particles only
+//           + gamma rho / dt^2 E_L((n^t_i + m^t_i - n0) / n0)   on fluid particles only
+//       E_L(e) = e clamped to [-L, L], L = scheme.gamma_limit (E_L(e) = e when L = 0)
 // The second line is the density-invariance term (in the spirit of Tanaka & Masunaga, eq. 18)
 // that pulls the PND back to n0, with the missing wall rows added (METHOD.md section 6); it
 // is not applied to wall particles, whose PND is not n0 even at rest (METHOD.md section 9).
 // The corrected denominator is floored at 0.1 n0: it reaches that only after a PND change of
 // 0.9 n0 within one step, far past any meaningful state, and it must not change sign.
+// The limit L keeps the density-invariance term what it is for, the correction of a slow
+// drift: a particle pair pushed together (a jittered start, a splash) is left to the PND
+// change and the collisions instead of a gamma rho / dt^2 kick (src/mps/scheme.cpp).
 #include <cstdint>
 #include <vector>
 
@@ -32,8 +36,13 @@ struct SourceParams {
     Real n0 = 0;
     Real relaxation = 1;
     Real gamma = 0;
+    Real gamma_limit = 0;               ///< 0 = no limit
     bool missing_in_difference = false; ///< scheme.missing_wall == all
 };
+
+/// The relative PND error (n - n0) / n0 the density-invariance term corrects: clamped to
+/// [-limit, limit] when limit > 0.
+Real density_error(Real n, Real n0, Real limit);
 
 /// b_i for every owned particle with active[i] != 0; other entries are 0. `n_start`,
 /// `missing_now`, `missing_start` are indexed by owned particle (n_start may be empty for the

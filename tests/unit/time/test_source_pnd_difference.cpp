@@ -1,0 +1,44 @@
+// The PND-difference source's density-invariance term and its limit (time/ppe_source.hpp).
+#include <gtest/gtest.h>
+
+#include "mpsflow/time/ppe_source.hpp"
+#include "source_fixture.hpp"
+
+using namespace mpsflow;
+using namespace mpsflow_test;
+
+TEST(DensityError, ClampedOnlyWithALimit)
+{
+    EXPECT_DOUBLE_EQ(density_error(6.5, 5.0, 0.0), 0.3);
+    EXPECT_DOUBLE_EQ(density_error(6.5, 5.0, 0.05), 0.05);
+    EXPECT_DOUBLE_EQ(density_error(3.0, 5.0, 0.05), -0.05);
+    EXPECT_NEAR(density_error(5.1, 5.0, 0.05), 0.02, 1e-15);   // inside the limit: as is
+}
+
+TEST(SourcePndDifference, GammaLimitBoundsOnlyTheDensityInvarianceTerm)
+{
+    // Two fluid particles, no neighbours needed: the source reads the PNDs only.
+    Particles p = make_particles({v(0, 0), v(5, 0)}, {v(0, 0), v(0, 0)});
+    p.pnd = {5.2, 5.01};   // n*
+    const std::vector<Real> n_start{6.0, 5.0};   // n^t: particle 0 20 % above n0, 1 at n0
+    static const std::vector<Real> none;
+    SourceParams s;
+    s.source = SourceScheme::pnd_difference;
+    s.rho = 1000;
+    s.dt = 0.01;
+    s.n0 = 5.0;
+    s.relaxation = 0.5;
+    s.gamma = 0.1;
+    std::vector<Real> free_rhs, limited_rhs;
+    ppe_source(s, p, {1, 1}, n_start, none, none, free_rhs);
+    s.gamma_limit = 0.05;
+    ppe_source(s, p, {1, 1}, n_start, none, none, limited_rhs);
+    const Real scale = 1000 / 1e-4;
+    // particle 0: D = 5.2 - 6.0 = -0.8, corrected n0 - D = 5.8; gamma term 0.1 * 0.2 (free)
+    // or 0.1 * 0.05 (limited).
+    EXPECT_NEAR(free_rhs[0], scale * (0.5 * -0.8 / 5.8 + 0.1 * 0.2), 1e-6);
+    EXPECT_NEAR(limited_rhs[0], scale * (0.5 * -0.8 / 5.8 + 0.1 * 0.05), 1e-6);
+    // particle 1: within the limit, unchanged.
+    EXPECT_NEAR(free_rhs[1], scale * 0.5 * 0.01 / 4.99, 1e-6);
+    EXPECT_DOUBLE_EQ(limited_rhs[1], free_rhs[1]);
+}
