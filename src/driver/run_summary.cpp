@@ -45,6 +45,9 @@ nlohmann::json make_summary(const Simulation& sim, const RunTotals& tot, const P
     j["ppe"]["dry_walls_mean"] =
         dry.solves > 0 ? static_cast<double>(dry.dry) / static_cast<double>(dry.solves) : 0.0;
     j["ppe"]["dry_wall_unknowns_dropped"] = dry.unknowns_dropped;
+    const long limited = sim.gamma_limited();   // collective
+    j["ppe"]["gamma_limited_mean"] =
+        tot.ppe_solves > 0 ? static_cast<double>(limited) / tot.ppe_solves : 0.0;
     j["particles"]["fluid_initial"] = tot.fluid_initial;
     j["particles"]["fluid_final"] = sim.global_count(Kind::fluid);
     j["particles"]["wall"] = sim.global_count(Kind::wall);

@@ -21,7 +21,7 @@ Real density_error(Real n, Real n0, Real limit)
     return limit > 0 ? std::clamp(e, -limit, limit) : e;
 }
 
-void ppe_source(const SourceParams& s, const Particles& p, const std::vector<std::uint8_t>& active,
+std::size_t ppe_source(const SourceParams& s, const Particles& p, const std::vector<std::uint8_t>& active,
                 const std::vector<Real>& n_start, const std::vector<Real>& missing_now,
                 const std::vector<Real>& missing_start, std::vector<Real>& rhs)
 {
@@ -34,6 +34,7 @@ void ppe_source(const SourceParams& s, const Particles& p, const std::vector<std
             "ppe_source: pnd-difference needs the start-of-step PND of every owned particle");
     const Real scale = s.rho / (s.dt * s.dt);
     rhs.assign(static_cast<std::size_t>(n), 0.0);
+    std::size_t limited = 0;
     for (LocalIndex i = 0; i < n; ++i) {
         if (!active[static_cast<std::size_t>(i)])
             continue;
@@ -48,11 +49,16 @@ void ppe_source(const SourceParams& s, const Particles& p, const std::vector<std
                 change += entry(missing_now, i) - entry(missing_start, i);
             const Real corrected = std::max(s.n0 - change, 0.1 * s.n0);
             b = s.relaxation * change / corrected;
-            if (p.kind[static_cast<std::size_t>(i)] == Kind::fluid)
-                b += s.gamma * density_error(n_t + entry(missing_start, i), s.n0, s.gamma_limit);
+            if (p.kind[static_cast<std::size_t>(i)] == Kind::fluid && s.gamma > 0) {
+                const Real free = density_error(n_t + entry(missing_start, i), s.n0, 0.0);
+                const Real e = density_error(n_t + entry(missing_start, i), s.n0, s.gamma_limit);
+                if (e != free) ++limited;
+                b += s.gamma * e;
+            }
         }
         rhs[static_cast<std::size_t>(i)] = scale * b;
     }
+    return limited;
 }
 
 } // namespace mpsflow

@@ -34,4 +34,11 @@ DryWallCounts Simulation::dry_wall_counts() const
     return c;
 }
 
+long Simulation::gamma_limited() const
+{
+    long total = 0;
+    MPI_Allreduce(&gamma_limited_, &total, 1, MPI_LONG, MPI_SUM, comm_);
+    return total;
+}
+
 } // namespace mpsflow

@@ -285,7 +285,7 @@ bool Simulation::solve_pressure(Real dt, StepReport& report)
         src.missing_in_difference = missing_everywhere();
         static const std::vector<Real> none;
         if (!is_literature_source(src.source))
-            ppe_source(src, particles_, active, pnd_start_, single_layer_ ? missing_ : none,
+            gamma_limited_ += ppe_source(src, particles_, active, pnd_start_, single_layer_ ? missing_ : none,
                        single_layer_ ? missing_start_ : none, rhs_);
         inlet_source(dt, active);   // the innermost inlet row as fluid (open_boundaries.cpp)
         pressure_owned_.assign(particles_.pressure.begin(), particles_.pressure.begin() + n);

@@ -47,8 +47,9 @@ Real density_error(Real n, Real n0, Real limit);
 /// b_i for every owned particle with active[i] != 0; other entries are 0. `n_start`,
 /// `missing_now`, `missing_start` are indexed by owned particle (n_start may be empty for the
 /// pnd source, a missing vector may be empty = zero). Throws InternalError for a source this
-/// function does not implement (only pnd and pnd-difference are).
-void ppe_source(const SourceParams& params, const Particles& particles,
+/// function does not implement (only pnd and pnd-difference are). Returns the number of
+/// particles whose density-invariance term was limited (|error| > gamma_limit > 0).
+std::size_t ppe_source(const SourceParams& params, const Particles& particles,
                 const std::vector<std::uint8_t>& active, const std::vector<Real>& n_start,
                 const std::vector<Real>& missing_now, const std::vector<Real>& missing_start,
                 std::vector<Real>& rhs);

@@ -139,6 +139,9 @@ class Simulation {
     Pipeline pipeline() const;
     /// Collective: dry wall particles left out of the PPE (solver.dry_wall_rows: skip).
     DryWallCounts dry_wall_counts() const;
+    /// Particle-solves whose density-invariance term hit scheme.gamma_limit, summed over the
+    /// ranks and the run's solves (time/ppe_source.hpp). Collective.
+    long gamma_limited() const;
 
   private:
     void refresh_decomposition();
@@ -201,6 +204,7 @@ class Simulation {
     bool has_walls_ = false;
     bool skip_dry_walls_ = false; ///< dummy-rows walls and solver.dry_wall_rows: skip
     long dry_solves_ = 0, dry_walls_ = 0, dry_unknowns_ = 0; ///< this rank's DryWallCounts
+    long gamma_limited_ = 0;    ///< this rank's share of gamma_limited()
     bool single_layer_ = false; ///< scheme.wall == single-layer
     bool start_pnd_ = false;    ///< the source needs n^t: start_list_ at r^n
     bool smoothing_ = false;    ///< scheme.xsph_eps > 0

@@ -30,9 +30,10 @@ TEST(SourcePndDifference, GammaLimitBoundsOnlyTheDensityInvarianceTerm)
     s.relaxation = 0.5;
     s.gamma = 0.1;
     std::vector<Real> free_rhs, limited_rhs;
-    ppe_source(s, p, {1, 1}, n_start, none, none, free_rhs);
+    EXPECT_EQ(ppe_source(s, p, {1, 1}, n_start, none, none, free_rhs), 0u);
     s.gamma_limit = 0.05;
-    ppe_source(s, p, {1, 1}, n_start, none, none, limited_rhs);
+    EXPECT_EQ(ppe_source(s, p, {1, 1}, n_start, none, none, limited_rhs), 1u)
+        << "particle 0 (20 % over n0) is limited, particle 1 is not";
     const Real scale = 1000 / 1e-4;
     // particle 0: D = 5.2 - 6.0 = -0.8, corrected n0 - D = 5.8; gamma term 0.1 * 0.2 (free)
     // or 0.1 * 0.05 (limited).
