@@ -74,5 +74,7 @@ set_tests_properties(regression_skips_dry_walls PROPERTIES PROCESSORS 2)
 set(REGRESS_STAB ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regress_stability.py
     --exe $<TARGET_FILE:mpsflow_exe> --mpirun ${MPIEXEC_EXECUTABLE}
     --work ${CMAKE_BINARY_DIR}/regression)
-add_test(NAME regression_stability_jitter COMMAND ${REGRESS_STAB} stability_jitter)
-set_tests_properties(regression_stability_jitter PROPERTIES LABELS regression TIMEOUT 300)
+foreach(check stability_jitter stability_jitter_sl startup_pulse)
+  add_test(NAME regression_${check} COMMAND ${REGRESS_STAB} ${check})
+  set_tests_properties(regression_${check} PROPERTIES LABELS regression TIMEOUT 300)
+endforeach()

@@ -12,6 +12,14 @@ Checks:
                     (clustering), free surface within l0 of h and probe A within 5 % of
                     rho g (h - 0.02 m).
 
+  stability_jitter_sl  the same with the single-layer preset, whose density-invariance term
+                    stopped it in the third step before scheme.gamma_limit (docs/stability.md,
+                    defect 4).
+  startup_pulse     the tank at rest, gravity 0, one step of 1 ms, original scheme: the pressure
+                    the PND source puts on a lattice that nothing moves. |P| dt^2 at the bed
+                    must stay below 1e-3 Pa s^2 (2026-12-21: -3.0e-4 after the wall-sampling fix,
+                    +5.2e-3 with the side walls off the fluid lattice; docs/stability.md defect 1).
+
 The clustering bound was first 0.5 l0; the original scheme keeps one pair near 0.48-0.50 l0 in
 this run (frames at 0.25-1.75 s) and 0.50 l0 on the unjittered dam break, so 0.5 l0 measured the
 scheme's ordinary closest approach, not clustering: 0.3 l0 is what a collapsing pair crosses.
@@ -34,11 +42,35 @@ END = 2.0
 
 
 def stability_jitter(args):
+    jittered_tank(args, SCHEME, 'stability_jitter')
+
+
+def stability_jitter_sl(args):
+    jittered_tank(args, 'single-layer', 'stability_jitter_sl')
+
+
+def startup_pulse(args):
     import h5py
     import numpy as np
-    out = os.path.join(args.work, 'stability_jitter')
+    out = os.path.join(args.work, 'startup_pulse')
+    dt = 0.001
     R.run(args, args.exe, out=out, extra=['run', R.case('hydrostatic')],
-          sets=['scheme=' + SCHEME, 'scheme.negative_pressure=clamp', 'time.dt=0.002',
+          sets=['scheme=original', 'physics.gravity=[0,0]', 'initial.pressure=zero',
+                'time.dt=%g' % dt, 'time.end=%g' % dt, 'output.interval=%g' % dt])
+    with h5py.File(os.path.join(out, 'particles_000001.h5'), 'r') as f:
+        kind, xy, p = f['kind'][:], f['position'][:], f['pressure'][:]
+    bed = (kind == 0) & (xy[:, 1] < L0) & (np.abs(xy[:, 0] - 0.2) < 0.1)
+    R.check(bed.sum() > 0, 'bed row found (%d particles)' % bed.sum())
+    pulse = float(np.abs(p[bed]).mean()) * dt * dt
+    R.check(pulse < 1e-3, 'lattice at rest: |P| dt^2 at the bed %.2e Pa s^2 (bound 1e-3)' % pulse)
+
+
+def jittered_tank(args, scheme, name):
+    import h5py
+    import numpy as np
+    out = os.path.join(args.work, name)
+    R.run(args, args.exe, out=out, extra=['run', R.case('hydrostatic')],
+          sets=['scheme=' + scheme, 'scheme.negative_pressure=clamp', 'time.dt=0.002',
                 'time.end=%g' % END, 'output.interval=0.25', 'initial.jitter=%g' % JITTER,
                 'initial.seed=1'])
     s = R.summary(out)
@@ -68,7 +100,8 @@ def stability_jitter(args):
     a = metrics.noise(pr['time'], pr['A'], t0, END)['mean']
     surf = metrics.noise(pr['time'], pr['surface'], t0, END)['mean']
     # the unjittered tank's bounds (regress.py hydrostatic: 3 %, l0) widened to 5 % for the
-    # clamp, which the original scheme's tank carries +3.4 % high (docs/case-format.md)
+    # clamp, which the original scheme's tank carries +3.4 % high (docs/case-format.md); the
+    # same bounds for the single-layer scheme
     R.check(abs(a - ref) / ref < 0.05, 'A over [%g, %g] s: %.1f Pa vs %.1f Pa (%+.2f %%)'
             % (t0, END, a, ref, 100 * (a - ref) / ref))
     R.check(abs(surf - h) < L0, 'free surface %.4f m vs h = %.4f m (within l0)' % (surf, h))
