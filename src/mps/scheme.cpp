@@ -65,7 +65,7 @@ SchemeConfig scheme_preset(const std::string& name)
             //    jitter starts 10-50 % above n0, and gamma 0.1 of that, times rho / dt^2,
             //    kicked a particle to 6 m/s in the third step (tank, dt = 2 ms, seeds 1-4).
             //    Bounding the corrected error at 5 % lets all four seeds run 2 s
-            //    (docs/stability.md, "Jittered start").
+            //    (docs/stability.md, "Suspected solver defects" 4).
             s.gamma_limit = 0.05;
             s.xsph_eps = 0.05;
             s.missing_wall = MissingWall::all;

@@ -21,9 +21,10 @@ Real density_error(Real n, Real n0, Real limit)
     return limit > 0 ? std::clamp(e, -limit, limit) : e;
 }
 
-std::size_t ppe_source(const SourceParams& s, const Particles& p, const std::vector<std::uint8_t>& active,
-                const std::vector<Real>& n_start, const std::vector<Real>& missing_now,
-                const std::vector<Real>& missing_start, std::vector<Real>& rhs)
+std::size_t ppe_source(const SourceParams& s, const Particles& p,
+                       const std::vector<std::uint8_t>& active, const std::vector<Real>& n_start,
+                       const std::vector<Real>& missing_now,
+                       const std::vector<Real>& missing_start, std::vector<Real>& rhs)
 {
     const LocalIndex n = p.n_local();
     require(s.dt > 0 && s.n0 > 0, "ppe_source: dt and n0 must be positive");

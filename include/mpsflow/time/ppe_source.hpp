@@ -50,8 +50,8 @@ Real density_error(Real n, Real n0, Real limit);
 /// function does not implement (only pnd and pnd-difference are). Returns the number of
 /// particles whose density-invariance term was limited (|error| > gamma_limit > 0).
 std::size_t ppe_source(const SourceParams& params, const Particles& particles,
-                const std::vector<std::uint8_t>& active, const std::vector<Real>& n_start,
-                const std::vector<Real>& missing_now, const std::vector<Real>& missing_start,
-                std::vector<Real>& rhs);
+                       const std::vector<std::uint8_t>& active, const std::vector<Real>& n_start,
+                       const std::vector<Real>& missing_now,
+                       const std::vector<Real>& missing_start, std::vector<Real>& rhs);
 
 } // namespace mpsflow
