@@ -140,9 +140,9 @@ void Simulation::inlet_source(Real dt, const std::vector<std::uint8_t>& active)
         const auto u = static_cast<std::size_t>(i);
         if (!active[u] || !inlet_in_ppe(particles_.kind[i], particles_.flags[i])) continue;
         const Real m = missing_start_.empty() ? 0.0 : missing_start_[u];
-        const Real e = density_error(pnd_start_[u] + m, n0, sc.gamma_limit);
-        if (e != density_error(pnd_start_[u] + m, n0, 0.0)) ++gamma_limited_;
-        rhs_[u] += scale * sc.gamma * e;
+        bool hit = false;
+        rhs_[u] += scale * sc.gamma * density_error(pnd_start_[u] + m, n0, sc.gamma_limit, &hit);
+        gamma_limited_ += hit;
     }
 }
 

@@ -15,10 +15,12 @@ Real entry(const std::vector<Real>& v, LocalIndex i)
 
 } // namespace
 
-Real density_error(Real n, Real n0, Real limit)
+Real density_error(Real n, Real n0, Real limit, bool* limited)
 {
     const Real e = (n - n0) / n0;
-    return limit > 0 ? std::clamp(e, -limit, limit) : e;
+    const Real out = limit > 0 ? std::clamp(e, -limit, limit) : e;
+    if (limited) *limited = out != e;
+    return out;
 }
 
 std::size_t ppe_source(const SourceParams& s, const Particles& p,
@@ -51,10 +53,10 @@ std::size_t ppe_source(const SourceParams& s, const Particles& p,
             const Real corrected = std::max(s.n0 - change, 0.1 * s.n0);
             b = s.relaxation * change / corrected;
             if (p.kind[static_cast<std::size_t>(i)] == Kind::fluid && s.gamma > 0) {
-                const Real free = density_error(n_t + entry(missing_start, i), s.n0, 0.0);
-                const Real e = density_error(n_t + entry(missing_start, i), s.n0, s.gamma_limit);
-                if (e != free) ++limited;
-                b += s.gamma * e;
+                bool hit = false;
+                b += s.gamma *
+                     density_error(n_t + entry(missing_start, i), s.n0, s.gamma_limit, &hit);
+                limited += hit;
             }
         }
         rhs[static_cast<std::size_t>(i)] = scale * b;

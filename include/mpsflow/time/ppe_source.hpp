@@ -41,8 +41,8 @@ struct SourceParams {
 };
 
 /// The relative PND error (n - n0) / n0 the density-invariance term corrects: clamped to
-/// [-limit, limit] when limit > 0.
-Real density_error(Real n, Real n0, Real limit);
+/// [-limit, limit] when limit > 0. `limited`, if given, is set to whether the clamp acted.
+Real density_error(Real n, Real n0, Real limit, bool* limited = nullptr);
 
 /// b_i for every owned particle with active[i] != 0; other entries are 0. `n_start`,
 /// `missing_now`, `missing_start` are indexed by owned particle (n_start may be empty for the

@@ -13,6 +13,13 @@ TEST(DensityError, ClampedOnlyWithALimit)
     EXPECT_DOUBLE_EQ(density_error(6.5, 5.0, 0.05), 0.05);
     EXPECT_DOUBLE_EQ(density_error(3.0, 5.0, 0.05), -0.05);
     EXPECT_NEAR(density_error(5.1, 5.0, 0.05), 0.02, 1e-15);   // inside the limit: as is
+    bool hit = false;
+    density_error(6.5, 5.0, 0.05, &hit);
+    EXPECT_TRUE(hit);
+    density_error(5.1, 5.0, 0.05, &hit);
+    EXPECT_FALSE(hit);
+    density_error(6.5, 5.0, 0.0, &hit);
+    EXPECT_FALSE(hit) << "no limit, nothing clamped";
 }
 
 TEST(SourcePndDifference, GammaLimitBoundsOnlyTheDensityInvarianceTerm)
