@@ -5,6 +5,7 @@
 #include <string>
 
 #include "mpsflow/core/error.hpp"
+#include "mpsflow/core/vector_growth.hpp"
 #include "mpsflow/mps/kernel.hpp"
 
 namespace mpsflow {
@@ -41,8 +42,8 @@ void compute_weights(NeighborList& list, KernelType type, Real r_e, Real r_lap)
     require(r_e > 0 && r_lap > 0 && r_e <= slack && r_lap <= slack,
             "compute_weights: radii must be positive and not exceed the list's radius");
     const Size n = list.distance.size();
-    list.w.resize(n);
-    list.w_lap.resize(n);
+    resize_for_overwrite(list.w, n);
+    resize_for_overwrite(list.w_lap, n);
     const Real* r = list.distance.data();
     Real* w = list.w.data();
     Real* w_lap = list.w_lap.data();

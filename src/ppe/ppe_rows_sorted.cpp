@@ -4,6 +4,7 @@
 // duplicate columns (images of one particle) are adjacent and merged there.
 #include <cstddef>
 
+#include "mpsflow/core/vector_growth.hpp"
 #include "ppe_rows_detail.hpp"
 
 namespace mpsflow::ppe_rows_detail {
@@ -72,8 +73,8 @@ void order_rows(const Columns& columns, PpeRows& rows, PpeRowsScratch& s)
 {
     const auto n_rows = static_cast<std::size_t>(rows.n_rows);
     const auto n_entries = static_cast<std::size_t>(s.row_offset[n_rows]);
-    rows.column.resize(n_entries);
-    rows.value.resize(n_entries);
+    resize_for_overwrite(rows.column, n_entries);
+    resize_for_overwrite(rows.value, n_entries);
     s.cursor.assign(s.row_offset.begin(), s.row_offset.end() - 1);
     const std::size_t n_columns = s.column_offset.size() - 1;
     for (std::size_t col = 0; col < n_columns; ++col) {

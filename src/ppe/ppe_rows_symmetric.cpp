@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "mpsflow/core/vector_growth.hpp"
 #include "ppe_rows_detail.hpp"
 
 namespace mpsflow::ppe_rows_detail {
@@ -144,8 +145,8 @@ bool build_rows_symmetric(const RowScan& scan, const Columns& columns, PpeRows& 
     if (!error.empty()) return true;
     const auto n = static_cast<std::size_t>(rows.n_rows);
     const auto n_entries = static_cast<std::size_t>(rows.offset[n]);
-    rows.column.resize(n_entries);
-    rows.value.resize(n_entries);
+    resize_for_overwrite(rows.column, n_entries);
+    resize_for_overwrite(rows.value, n_entries);
     if (!scatter_block(scan, columns, rows, s)) return false;
     for (std::size_t r = 0; r < n; ++r) {
         // The block part received: increasing columns, and the values of the row's own list.

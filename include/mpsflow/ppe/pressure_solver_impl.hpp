@@ -54,14 +54,17 @@ struct PressureSolver::Impl {
     Mat matrix = nullptr;
     ::Vec solution = nullptr; // ::Vec is PETSc's; mpsflow::Vec is the small vector
     ::Vec rhs = nullptr;
-    PpeRows rows;           ///< rows of the current matrix
-    PpeRows next_rows;      ///< scratch for the next assembly (swapped with rows)
+    PpeRows rows;           ///< rows of the current matrix (rebuilt in place by assemble())
+    std::vector<LocalIndex> previous_owner; ///< rows.owner of the assembly before
     int matrix_creations = 0;
+    bool matrix_stale = false;      ///< a create or fill failed: the next assembly makes a new matrix
     bool assembled = false;         ///< assemble() succeeded at least once
     std::size_t n_owned = 0;        ///< owned particles of the last assemble()
     double assembly_seconds = 0;    ///< of the last assemble(), reported by the next solve
     PpeRowsScratch rows_scratch;
-    SplitArrays arrays[2];          ///< the current matrix's and the next one's
+    /// The current matrix's arrays and, only while a kept preconditioner needs the old
+    /// matrix alive (pc_refresh > 1), the next one's; otherwise arrays[1] stays empty.
+    SplitArrays arrays[2];
     int active_arrays = 0;          ///< which of arrays[] the current matrix uses
     bool pc_must_rebuild = true;    ///< no PC yet, KSPReset, or rows of other particles since
     int pc_refresh = 1;             ///< rebuild the PC every pc_refresh solves
@@ -74,6 +77,9 @@ struct PressureSolver::Impl {
     PetscErrorCode create_ksp(const SolverConfig& config);
     /// Create the matrix for `rows` (pattern and values), vectors if the sizes changed.
     PetscErrorCode create_matrix();
+    /// Whether the current matrix has the sizes, ownership range and column pattern of
+    /// `rows` (compared with the matrix's own arrays: no second copy of the rows is kept).
+    PetscErrorCode matrix_has_pattern(const PpeRows& next, bool& same) const;
     /// Write the values of `rows` into the matrix (same pattern).
     PetscErrorCode fill_matrix();
     PetscErrorCode solve(const std::vector<Real>& rhs_owned, std::vector<Real>& pressure,

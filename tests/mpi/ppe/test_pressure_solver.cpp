@@ -170,6 +170,31 @@ TEST(PressureSolver, ReusesMatrixUntilThePatternChanges)
     }());
 }
 
+TEST(PressureSolver, NewPatternKeepsTheAmgOptions)
+{
+    // A new pattern resets the KSP (to free the old matrix first); the BoomerAMG options must
+    // survive it: the reused solver takes the iterations of a fresh one on the new system.
+    // Three smoothing sweeps instead of one change the iteration count, so a lost option
+    // would show.
+    LatticeSpec spec;
+    const LatticeProblem first(MPI_COMM_WORLD, spec);
+    spec.pattern_radius = 2.6;
+    const LatticeProblem second(MPI_COMM_WORLD, spec);
+    SolveResult reused, fresh, plain;
+    PressureSolver c(MPI_COMM_WORLD, SolverConfig{}); // before the option is set
+    ASSERT_LT(solve_relative_error(c, second, plain), 1e-6);
+
+    const ScopedOption sweeps("-ppe_pc_hypre_boomeramg_grid_sweeps_all", "3");
+    PressureSolver a(MPI_COMM_WORLD, SolverConfig{});
+    ASSERT_LT(solve_relative_error(a, first, reused), 1e-6);
+    ASSERT_LT(solve_relative_error(a, second, reused), 1e-6);
+    ASSERT_EQ(a.matrix_creations(), 2);
+    PressureSolver b(MPI_COMM_WORLD, SolverConfig{});
+    ASSERT_LT(solve_relative_error(b, second, fresh), 1e-6);
+    EXPECT_EQ(reused.iterations, fresh.iterations);
+    EXPECT_NE(plain.iterations, fresh.iterations) << "the option must matter for this test";
+}
+
 TEST(PressureSolver, NoUnknownsAnywhere)
 {
     PressureSolver solver(MPI_COMM_WORLD, SolverConfig{});
@@ -191,7 +216,9 @@ TEST(PressureSolver, NoUnknownsAnywhere)
 
     EXPECT_LT(solve_relative_error(solver, p, result), 1e-6);
     EXPECT_TRUE(result.converged);
-    EXPECT_EQ(solver.matrix_creations(), 2);
+    // The empty system made no matrix; p's matrix is still there with p's pattern (compared
+    // with the matrix itself), so only its values are written again.
+    EXPECT_EQ(solver.matrix_creations(), 1);
 }
 
 TEST(PressureSolver, KspTypeOptionIsHonoured)
