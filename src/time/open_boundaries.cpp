@@ -129,8 +129,9 @@ void Simulation::inlet_source(Real dt, const std::vector<std::uint8_t>& active)
     // The density-invariance term of the pnd-difference source (time/ppe_source.hpp), which
     // ppe_source gives fluid particles only, on the innermost inlet row too: the row becomes
     // fluid after l0, and a term switched on at that step would kick the pressure once per
-    // l0 / U (measured on cases/channel: +37 Pa, 10 % of the local pressure, at the probe
-    // 3 l0 downstream in the step after each row change; README "Injection pulse").
+    // l0 / U (measured on cases/channel when this was written: +37 Pa, 10 % of the local
+    // pressure, at a probe 3 l0 downstream in the step after each row change; that note was
+    // never committed). What remains on the spillway: docs/validation.md, "Ogee spillway".
     const SchemeConfig& sc = config_.scheme;
     if (open_.inlets.empty() || sc.source != SourceScheme::pnd_difference || !(sc.gamma > 0))
         return;
