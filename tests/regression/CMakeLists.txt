@@ -59,6 +59,11 @@ set(REGRESS_SPILLWAY ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regress_s
 add_test(NAME regression_spillway_summary COMMAND ${REGRESS_SPILLWAY} spillway_summary)
 set_tests_properties(regression_spillway_summary PROPERTIES LABELS regression TIMEOUT 300
                      PROCESSORS 2)
+add_test(NAME regression_spillway_hydrostatic COMMAND ${REGRESS_SPILLWAY} spillway_hydrostatic)
+set_tests_properties(regression_spillway_hydrostatic PROPERTIES LABELS regression TIMEOUT 300)
+# Issue 5's steady-state targets at Hd/l0 = 10 (about 5 min; C and the crest pressure fail today).
+add_test(NAME regression_spillway_steady COMMAND ${REGRESS_SPILLWAY} spillway_steady)
+set_tests_properties(regression_spillway_steady PROPERTIES LABELS full TIMEOUT 1800)
 
 # --- skipped stages (issue 7 item 4; tests/regression/regress_skips.py) -------------------------
 set(REGRESS_SKIPS ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regress_skips.py

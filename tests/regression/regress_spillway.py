@@ -14,6 +14,19 @@ Checks:
                     0.005 m^2/s at 0.1 s: the script's C is computed from the column q_outlet,
                     whatever its section, and a discharge of 0 would leave C untested.
 
+  spillway_hydrostatic  cases/spillway at its default Hd/l0 = 10 to t = 0.01 s: the reservoir
+                    probe (1 Hd above the bed at x = -6 Hd) within 2 % of rho g (level - y)
+                    (issue 5's check at t = 0.01 s; the level is the case's initial 4.8 Hd).
+  spillway_steady   (label full, about 5 min) Hd/l0 = 10 with negative pressures clamped to 4 s,
+                    figures over [3, 4] s against the physical references of issue 5: outlet
+                    discharge within 3 % of the inflow, no penetrations, C within 5 % of the WES
+                    design-head value 2.225 m^0.5/s and |p| < 0.1 rho g Hd at the crest points
+                    x/Hd >= 0. The last two FAIL today (C = 1.66, apex 0.24 rho g Hd; most of
+                    the C deficit is the preset's XSPH smoothing, docs/validation.md "Ogee
+                    spillway"); issue 5 asks for them at Hd/l0 >= 20,
+                    which takes 40 min here, so this test runs the coarsest resolution of the
+                    study.
+
 Tolerance. The two implementations do the same arithmetic, but the script reads probes.csv,
 which holds 9 significant digits (each value within 5e-10 relative of the solver's). The means
 carry at most that relative error, He too (h and V^2 / 2g both do), and C = q / He^1.5 at most
@@ -99,6 +112,37 @@ def spillway_summary(args):
             'default window %r = [0, sim_time %r]' % (sw['window'], s['sim_time']))
     R.check(sw['samples'] == n, 'samples %d = every row of probes.csv %d' % (sw['samples'], n))
     compare('default window', sw, measures(out))
+
+
+C_WES = 2.225          # m^0.5/s: cases/spillway/README.md, "The reference discharge coefficient"
+
+
+def spillway_hydrostatic(args):
+    out = os.path.join(args.work, 'spillway_hydrostatic')
+    R.run(args, args.exe, out=out, extra=['run', R.case('spillway')],
+          sets=['time.end=0.01', 'output.interval=0.01'])
+    m = measures(out)
+    err = m['hydrostatic_error']
+    R.check(abs(err) <= 0.02, 'reservoir pressure at t = %g s: %+.2f %% of rho g (level - y) '
+            '(|error| <= 2 %%)' % (m['hydrostatic_t'], 100 * err))
+
+
+def spillway_steady(args):
+    out = os.path.join(args.work, 'spillway_steady')
+    R.run(args, args.exe, out=out, extra=['run', R.case('spillway')],
+          sets=['time.end=4.0', 'output.interval=1.0', 'scheme.negative_pressure=clamp'])
+    m = measures(out, (3.0, 4.0))
+    R.check(abs(m['q_outlet_over_q_in'] - 1) <= 0.03,
+            'outlet / inflow discharge over [3, 4] s: %.4f (within 3 %%)' % m['q_outlet_over_q_in'])
+    R.check(m['penetrations'] == 0, 'penetrations: %d' % m['penetrations'])
+    R.check(abs(m['C'] / C_WES - 1) <= 0.05,
+            'C = %.3f m^0.5/s at He/Hd = %.3f, WES design head %.3f (within 5 %%)'
+            % (m['C'], m['He_over_Hd'], C_WES))
+    crest = m['crest_pressure_over_rho_g_Hd']
+    downstream = crest[2:]  # crest.2 .. crest.7: x/Hd = 0, 0.25, 0.5, 1, 1.5, 2 (the case file)
+    R.check(max(abs(v) for v in downstream) < 0.1,
+            'crest pressure at x/Hd >= 0: max |p| / (rho g Hd) = %.3f (< 0.1)'
+            % max(abs(v) for v in downstream))
 
 
 if __name__ == '__main__':
