@@ -237,6 +237,8 @@ def spillway_part(args):
             sets = ['scheme=' + scheme, 'geometry.inlets[0].velocity=0.3075', 'time.end=2.5',
                     'output.interval=0.1', 'scheme.negative_pressure=' + policy,
                     'spillway.window=[%g,%g]' % window]
+            if scheme == 'khayyer-gotoh':   # eq. 14 refuses the case's Wendland kernel
+                sets.append('scheme.kernel=standard')
             r = sr.run(args.exe, args.work, 'spillway3x_%s_%s' % (scheme, policy),
                        'cases/spillway/spillway.yaml', sets)
             rec = base_record(r)
