@@ -25,25 +25,9 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-import spillway_measures as SM  # noqa: E402  (load_case, series, mean_over)
+import spillway_measures as SM  # noqa: E402  (measure, load_case, series, mean_over)
 
 C_WES = 2.225  # m^0.5/s, design head, vertical face, high overflow (cases/spillway/README.md)
-
-
-def measures(run, window):
-    """spillway_measures.py's figures for one run and window (it writes JSON; read it back)."""
-    import subprocess
-    import tempfile
-    with tempfile.NamedTemporaryFile(suffix='.json', delete=False) as f:
-        path = f.name
-    cmd = [sys.executable, os.path.join(HERE, 'spillway_measures.py'), run, '--json', path]
-    if window:
-        cmd += ['--window', str(window[0]), str(window[1])]
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-    with open(path) as f:
-        out = json.load(f)
-    os.unlink(path)
-    return out
 
 
 def wes_params(case):
@@ -85,7 +69,7 @@ def main():
     rows = []
     for k, run in enumerate(a.runs):
         window = a.windows[2 * k:2 * k + 2] if a.windows else None
-        m = measures(run, window)
+        m = SM.measure(run, window)
         summary, case = SM.load_case(run)
         s = SM.series(run)
         hd = float(wes_params(case)['design_head'])

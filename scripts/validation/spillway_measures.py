@@ -44,17 +44,13 @@ def mean_over(t, v, t0, t1):
     return sum(sel) / len(sel) if sel else float('nan')
 
 
-def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument('run_dir')
-    ap.add_argument('--window', type=float, nargs=2)
-    ap.add_argument('--json')
-    a = ap.parse_args()
-    summary, case = load_case(a.run_dir)
-    s = series(a.run_dir)
+def measure(run_dir, window=None):
+    """The figures of one run over window = (t0, t1) (default: the last second), as a dict."""
+    summary, case = load_case(run_dir)
+    s = series(run_dir)
     t = s['time']
-    t1 = a.window[1] if a.window else t[-1]
-    t0 = a.window[0] if a.window else t1 - 1.0
+    t1 = window[1] if window else t[-1]
+    t0 = window[0] if window else t1 - 1.0
     rho = case['physics']['density']
     g = abs(case['physics']['gravity'][1])
     wall = next(w for w in case['geometry']['walls'] if w.get('generator') == 'wes_ogee')
@@ -62,7 +58,7 @@ def main():
     inlet = case['geometry']['inlets'][0]
     seg = math.dist(inlet['a'], inlet['b'])
     q_in = inlet['velocity'] * seg if 'velocity' in inlet else inlet['discharge']
-    out = {'run': a.run_dir, 'window': [t0, t1], 'spacing': case['spacing'],
+    out = {'run': run_dir, 'window': [t0, t1], 'spacing': case['spacing'],
            'Hd_over_l0': hd / case['spacing'], 'ranks': summary['ranks'],
            'steps': summary['steps'], 'wall_time_s': summary['wall_time_s'],
            'penetrations': summary['penetrations'], 'particles': summary['particles'],
@@ -91,7 +87,16 @@ def main():
         ref = rho * g * (level0 - y)
         out['hydrostatic_t'] = t[i]
         out['hydrostatic_error'] = s['reservoir'][i] / ref - 1
-    text = json.dumps(out, indent=1)
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument('run_dir')
+    ap.add_argument('--window', type=float, nargs=2)
+    ap.add_argument('--json')
+    a = ap.parse_args()
+    text = json.dumps(measure(a.run_dir, a.window), indent=1)
     print(text)
     if a.json:
         with open(a.json, 'w') as f:
