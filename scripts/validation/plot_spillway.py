@@ -25,14 +25,10 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-import spillway_measures as SM  # noqa: E402  (measure, load_case, series, mean_over)
+import spillway_measures as SM  # noqa: E402  (measure, wes_params, load_case, series, mean_over)
 
+FLUID, WALL, INLET = 0, 1, 3  # particle kinds in the frames (include/mpsflow/core/types.hpp)
 C_WES = 2.225  # m^0.5/s, design head, vertical face, high overflow (cases/spillway/README.md)
-
-
-def wes_params(case):
-    wall = next(w for w in case['geometry']['walls'] if w.get('generator') == 'wes_ogee')
-    return wall['params']
 
 
 def last_frame(run):
@@ -70,9 +66,9 @@ def main():
     for k, run in enumerate(a.runs):
         window = a.windows[2 * k:2 * k + 2] if a.windows else None
         m = SM.measure(run, window)
-        summary, case = SM.load_case(run)
+        _, case = SM.load_case(run)
         s = SM.series(run)
-        hd = float(wes_params(case)['design_head'])
+        hd = float(SM.wes_params(case)['design_head'])
         t0, t1 = m['window']
         surface = []
         for name in sorted((n for n in s if n.startswith('surface.')), key=lambda n: int(n[8:])):
@@ -87,7 +83,7 @@ def main():
     # Station x positions and crest-probe x positions, from the finest run's case.
     case = rows[-1]['case']
     hd = rows[-1]['Hd']
-    params = wes_params(case)
+    params = SM.wes_params(case)
     P = float(params['height'])
     crest_x = stations(case, 'crest', 'points')
     surf_x = stations(case, 'surface', 'x')
@@ -96,11 +92,11 @@ def main():
     fields_run = a.fields or a.runs[-1]
     fr, t_frame = last_frame(fields_run)
     _, fcase = SM.load_case(fields_run)
-    fhd = float(wes_params(fcase)['design_head'])
+    fhd = float(SM.wes_params(fcase)['design_head'])
     rho, g = fcase['physics']['density'], abs(fcase['physics']['gravity'][1])
     pos, vel, p, kind = fr['position'], fr['velocity'], fr['pressure'], fr['kind']
-    fluid = kind == 0
-    wall = kind == 1
+    fluid = kind == FLUID
+    wall = kind == WALL
     fig, axes = plt.subplots(2, 1, figsize=(9, 6.4), sharex=True)
     for ax, values, label, cmap in (
             (axes[0], p / (rho * g * fhd), 'p / (ρ g Hd)', 'viridis'),
@@ -109,7 +105,7 @@ def main():
         sc = ax.scatter(pos[fluid, 0], pos[fluid, 1], c=values[fluid], s=0.6, cmap=cmap,
                         rasterized=True)
         ax.scatter(pos[wall, 0], pos[wall, 1], c='k', s=0.4)
-        ax.scatter(pos[kind == 3, 0], pos[kind == 3, 1], c='0.6', s=0.4)
+        ax.scatter(pos[kind == INLET, 0], pos[kind == INLET, 1], c='0.6', s=0.4)
         fig.colorbar(sc, ax=ax, label=label, shrink=0.9)
         ax.set_aspect('equal')
         ax.set_ylabel('y [m]')

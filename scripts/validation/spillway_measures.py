@@ -44,6 +44,11 @@ def mean_over(t, v, t0, t1):
     return sum(sel) / len(sel) if sel else float('nan')
 
 
+def wes_params(case):
+    """The parameters of the case's wes_ogee wall (design_head, height, ...)."""
+    return next(w for w in case['geometry']['walls'] if w.get('generator') == 'wes_ogee')['params']
+
+
 def measure(run_dir, window=None):
     """The figures of one run over window = (t0, t1) (default: the last second), as a dict."""
     summary, case = load_case(run_dir)
@@ -53,8 +58,8 @@ def measure(run_dir, window=None):
     t0 = window[0] if window else t1 - 1.0
     rho = case['physics']['density']
     g = abs(case['physics']['gravity'][1])
-    wall = next(w for w in case['geometry']['walls'] if w.get('generator') == 'wes_ogee')
-    hd, p = wall['params']['design_head'], wall['params']['height']
+    wes = wes_params(case)
+    hd, p = wes['design_head'], wes['height']
     inlet = case['geometry']['inlets'][0]
     seg = math.dist(inlet['a'], inlet['b'])
     q_in = inlet['velocity'] * seg if 'velocity' in inlet else inlet['discharge']

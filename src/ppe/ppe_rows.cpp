@@ -13,12 +13,6 @@ namespace mpsflow {
 
 using namespace ppe_rows_detail;
 
-bool PpeRows::same_pattern(const PpeRows& other) const
-{
-    return first_row == other.first_row && n_rows == other.n_rows &&
-           n_global == other.n_global && offset == other.offset && column == other.column;
-}
-
 namespace {
 
 /// Check that the owned unknowns take exactly the rows [first_row, first_row + n_rows), each

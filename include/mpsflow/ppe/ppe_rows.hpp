@@ -48,9 +48,6 @@ struct PpeRows {
     std::vector<std::int32_t> n_diagonal;
     std::vector<std::int32_t> n_off_diagonal;
     std::int64_t n_isolated = 0;         ///< rows that got the fallback diagonal 1
-
-    /// Same sizes, ownership range and column pattern (values may differ).
-    bool same_pattern(const PpeRows& other) const;
 };
 
 /// Work space of build_ppe_rows, kept between calls so that a warm build does not allocate.

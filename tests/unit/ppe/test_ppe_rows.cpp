@@ -109,19 +109,6 @@ TEST(PpeRows, ImagesOfOneParticleMerge)
     EXPECT_NEAR(rows.value[1], -1.5, 1e-14);
 }
 
-TEST(PpeRows, SamePatternComparesStructureOnly)
-{
-    const NeighborList list = make_list(2, {{0, 1, 1.0}, {1, 0, 1.0}, {1, 2, 1.0}});
-    const std::vector<std::int64_t> roles{0, 1, kDirichlet};
-    PpeRows a, b, c;
-    ASSERT_EQ(build_ppe_rows(list, roles, 0, 2, 2, 1.0, {}, a), "");
-    ASSERT_EQ(build_ppe_rows(list, roles, 0, 2, 2, 5.0, {}, b), "");
-    EXPECT_TRUE(a.same_pattern(b));
-    const std::vector<std::int64_t> roles2{0, 1, 2};
-    ASSERT_EQ(build_ppe_rows(list, roles2, 0, 2, 3, 1.0, {}, c), "");
-    EXPECT_FALSE(a.same_pattern(c)); // global size changed
-}
-
 TEST(PpeRows, InconsistentInputIsReported)
 {
     const NeighborList list = make_list(2, {{0, 1, 1.0}, {1, 0, 1.0}, {1, 2, 1.0}});

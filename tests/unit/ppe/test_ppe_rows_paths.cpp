@@ -132,7 +132,8 @@ TEST(PpeRowsPaths, SymmetricInputTakesTheSymmetricPath)
     ASSERT_EQ(build_ppe_rows(cloud.list, cloud.roles, 0, cloud.n_unknowns, cloud.n_unknowns, kC,
                              {}, again, scratch),
               "");
-    EXPECT_TRUE(again.same_pattern(rows));
+    EXPECT_EQ(again.offset, rows.offset);
+    EXPECT_EQ(again.column, rows.column);
     EXPECT_EQ(again.value, rows.value);
 }
 
