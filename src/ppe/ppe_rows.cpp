@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mpsflow/core/vector_growth.hpp"
+
 #include "mpsflow/ppe/pressure_solver.hpp" // kDirichlet, kExcluded
 #include "ppe_rows_detail.hpp"
 
@@ -139,10 +141,14 @@ std::string build_ppe_rows(const NeighborList& list, const std::vector<std::int6
                           rows, scratch, PpeLayout::unknowns);
 }
 
-std::string build_ppe_rows(const NeighborList& list, const std::vector<std::int64_t>& roles,
-                           std::int64_t first_row, std::int64_t n_rows, std::int64_t n_global,
-                           Real lap_coefficient, const std::vector<Real>& diag_extra,
-                           PpeRows& rows, PpeRowsScratch& scratch, PpeLayout layout)
+namespace {
+
+/// The checks, rows.owner / rows.role / sizes and the column codes shared by both outputs.
+/// "" or an error message.
+std::string prepare(const NeighborList& list, const std::vector<std::int64_t>& roles,
+                    std::int64_t first_row, std::int64_t n_rows, std::int64_t n_global,
+                    Real lap_coefficient, const std::vector<Real>& diag_extra, PpeLayout layout,
+                    PpeRows& rows, PpeRowsScratch& scratch, Columns& columns)
 {
     const LocalIndex n_owned = list.n_rows();
     if (roles.size() < static_cast<std::size_t>(n_owned))
@@ -171,21 +177,111 @@ std::string build_ppe_rows(const NeighborList& list, const std::vector<std::int6
     rows.first_row = particles ? 0 : first_row;
     rows.n_rows = particles ? static_cast<std::int64_t>(rows.owner.size()) : n_rows;
     rows.n_global = particles ? rows.n_rows : n_global;
-    const Columns columns =
-        particles ? make_particle_codes(roles, n_owned, n_global, scratch)
-                  : make_codes(roles, n_owned, first_row, n_rows, n_global, scratch);
+    columns = particles ? make_particle_codes(roles, n_owned, n_global, scratch)
+                        : make_codes(roles, n_owned, first_row, n_rows, n_global, scratch);
+    return "";
+}
+
+/// rows.column / rows.value from the symmetric path's blocks: per row the off-block entries
+/// below the own block, the block (local columns made global), the off-block entries above.
+void merge_blocks(const PpeBlocks<std::int64_t>& b, const PpeRowsScratch& s, PpeRows& rows)
+{
+    const auto n = static_cast<std::size_t>(rows.n_rows);
+    resize_for_overwrite(rows.column, static_cast<std::size_t>(rows.offset[n]));
+    resize_for_overwrite(rows.value, static_cast<std::size_t>(rows.offset[n]));
+    for (std::size_t r = 0; r < n; ++r) {
+        auto out = static_cast<std::size_t>(rows.offset[r]);
+        const auto off_begin = static_cast<std::size_t>(b.off_offset[r]);
+        const auto off_split = off_begin + static_cast<std::size_t>(s.n_below[r]);
+        const auto off_end = static_cast<std::size_t>(b.off_offset[r + 1]);
+        auto copy_off = [&](std::size_t from, std::size_t to) {
+            for (std::size_t e = from; e < to; ++e) {
+                rows.column[out] = b.off_column[e];
+                rows.value[out++] = b.off_value[e];
+            }
+        };
+        copy_off(off_begin, off_split);
+        for (auto e = static_cast<std::size_t>(b.diag_offset[r]);
+             e < static_cast<std::size_t>(b.diag_offset[r + 1]); ++e) {
+            rows.column[out] = rows.first_row + b.diag_column[e];
+            rows.value[out++] = b.diag_value[e];
+        }
+        copy_off(off_split, off_end);
+    }
+}
+
+} // namespace
+
+std::string build_ppe_rows(const NeighborList& list, const std::vector<std::int64_t>& roles,
+                           std::int64_t first_row, std::int64_t n_rows, std::int64_t n_global,
+                           Real lap_coefficient, const std::vector<Real>& diag_extra,
+                           PpeRows& rows, PpeRowsScratch& scratch, PpeLayout layout)
+{
+    Columns columns;
+    scratch.symmetric_path = false;
+    if (std::string error = prepare(list, roles, first_row, n_rows, n_global, lap_coefficient,
+                                    diag_extra, layout, rows, scratch, columns);
+        !error.empty())
+        return error;
     const RowScan scan{list, roles, diag_extra, scratch.code.data(), scratch.code.size(),
                        lap_coefficient};
-    scratch.symmetric_path = false;
     if (!columns.shared) {
         std::string error;
-        if (build_rows_symmetric(scan, columns, rows, scratch, error)) {
-            scratch.symmetric_path = error.empty();
-            return error;
+        bool same = false;
+        if (build_blocks_symmetric<std::int64_t>(scan, columns, rows, scratch, scratch.blocks,
+                                                 nullptr, same, error)) {
+            if (!error.empty()) return error;
+            merge_blocks(scratch.blocks, scratch, rows);
+            scratch.symmetric_path = true;
+            return "";
         }
         rows.n_isolated = 0; // not symmetric after all: start again, sorting
     }
     return build_rows_sorted(scan, columns, rows, scratch);
 }
+
+template <class Index>
+std::string build_ppe_blocks(const NeighborList& list, const std::vector<std::int64_t>& roles,
+                             std::int64_t first_row, std::int64_t n_rows,
+                             std::int64_t n_global, Real lap_coefficient,
+                             const std::vector<Real>& diag_extra, PpeLayout layout,
+                             const PpePattern<Index>* reference, PpeRows& rows,
+                             PpeRowsScratch& scratch, PpeBlocks<Index>& blocks,
+                             PpeBlocksResult& result)
+{
+    result = PpeBlocksResult{};
+    Columns columns;
+    scratch.symmetric_path = false;
+    if (std::string error = prepare(list, roles, first_row, n_rows, n_global, lap_coefficient,
+                                    diag_extra, layout, rows, scratch, columns);
+        !error.empty())
+        return error;
+    const RowScan scan{list, roles, diag_extra, scratch.code.data(), scratch.code.size(),
+                       lap_coefficient};
+    if (!columns.shared) {
+        std::string error;
+        if (build_blocks_symmetric<Index>(scan, columns, rows, scratch, blocks, reference,
+                                          result.same_pattern, error)) {
+            if (!error.empty()) return error;
+            result.in_blocks = true;
+            scratch.symmetric_path = true;
+            std::vector<std::int64_t>().swap(rows.column); // left from a sorted build
+            std::vector<Real>().swap(rows.value);
+            return "";
+        }
+        result.blocks_touched = true;
+        rows.n_isolated = 0;
+    }
+    return build_rows_sorted(scan, columns, rows, scratch);
+}
+
+template std::string build_ppe_blocks<std::int32_t>(
+    const NeighborList&, const std::vector<std::int64_t>&, std::int64_t, std::int64_t,
+    std::int64_t, Real, const std::vector<Real>&, PpeLayout, const PpePattern<std::int32_t>*,
+    PpeRows&, PpeRowsScratch&, PpeBlocks<std::int32_t>&, PpeBlocksResult&);
+template std::string build_ppe_blocks<std::int64_t>(
+    const NeighborList&, const std::vector<std::int64_t>&, std::int64_t, std::int64_t,
+    std::int64_t, Real, const std::vector<Real>&, PpeLayout, const PpePattern<std::int64_t>*,
+    PpeRows&, PpeRowsScratch&, PpeBlocks<std::int64_t>&, PpeBlocksResult&);
 
 } // namespace mpsflow

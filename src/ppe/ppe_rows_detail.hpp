@@ -90,11 +90,15 @@ std::string scan_row(const RowScan& scan, PpeRows& rows, std::size_t r, std::int
 
 /// Rows with increasing columns by transposing the block part, which equals the block part
 /// itself when the pattern and the weights are symmetric (w_lap of (i, j) equal to that of
-/// (j, i), as NeighborList + compute_weights give). Returns false, with `rows` unspecified,
-/// if the input turns out not to be symmetric (the caller then orders the rows by sorting);
-/// `error` is set (and true returned) on invalid input.
-bool build_rows_symmetric(const RowScan& scan, const Columns& columns, PpeRows& rows,
-                          PpeRowsScratch& s, std::string& error);
+/// (j, i), as NeighborList + compute_weights give), written as PETSc's two blocks into `out`
+/// (rows gets the rest: offset, n_diagonal, n_off_diagonal). `same` tells whether the pattern
+/// equals `ref`'s (null: false); `ref` may alias `out` (ppe_rows.hpp, PpePattern). Returns
+/// false, with `out` unspecified, if the input turns out not to be symmetric (the caller
+/// then orders the rows by sorting); `error` is set (and true returned) on invalid input.
+template <class Index>
+bool build_blocks_symmetric(const RowScan& scan, const Columns& columns, PpeRows& rows,
+                            PpeRowsScratch& s, PpeBlocks<Index>& out,
+                            const PpePattern<Index>* ref, bool& same, std::string& error);
 
 /// Rows with increasing columns by two stable counting sorts (any input). "" or an error.
 std::string build_rows_sorted(const RowScan& scan, const Columns& columns, PpeRows& rows,

@@ -1,10 +1,12 @@
 // PressureSolver::assemble: owned rows with global columns into an MPIAIJ matrix that uses
 // the solver's own CSR arrays (MatCreateMPIAIJWithSplitArrays: no MatSetValues, no copy, no
-// preallocation pass). While the pattern stays the same only the values are rewritten in
-// place. A new pattern makes a new matrix; unless a kept preconditioner needs the old matrix
-// (pc_refresh > 1), the old matrix and the KSP's hold on it (hypre's copy of it) are released
-// first, so that one set of rows and one set of arrays exist at a time (memory, issue 6). The
-// pattern is compared with the matrix's own arrays, so no copy of the previous rows is kept.
+// preallocation pass). The rows are written straight into those arrays (build_ppe_blocks),
+// compared on the way with the current matrix's pattern, which lives in the same arrays:
+// while the pattern stays the same only the values change, in place. A new pattern makes a
+// new matrix; unless a kept preconditioner needs the old matrix (pc_refresh > 1), the old
+// matrix and the KSP's hold on it (hypre's copy of it) are released first, so that one copy
+// of the matrix exists besides hypre's (memory, issue 6). Periodic images take the sorted
+// path, which builds PpeRows' own arrays and splits them.
 #include "mpsflow/ppe/pressure_solver_impl.hpp"
 
 #include <algorithm>
@@ -92,7 +94,12 @@ RowRange row_range(MPI_Comm comm, std::int64_t n_rows_local)
 
 } // namespace
 
-PetscErrorCode PressureSolver::Impl::create_matrix()
+int PressureSolver::Impl::next_target() const
+{
+    return matrix && pc_refresh > 1 ? 1 - active_arrays : active_arrays;
+}
+
+PetscErrorCode PressureSolver::Impl::create_matrix(int target, bool arrays_written)
 {
     const auto n = static_cast<PetscInt>(rows.n_rows);
     const auto n_global = static_cast<PetscInt>(rows.n_global);
@@ -109,23 +116,23 @@ PetscErrorCode PressureSolver::Impl::create_matrix()
     // vectors and PC data (hypre's copy of the matrix) but keeps the type, PC type and
     // options. A new matrix of the same sizes needs no reset when a kept preconditioner must
     // survive it (set_pc_refresh); otherwise the reset frees the old matrix before the new
-    // one is built. The decision is collective (KSPReset and MatCreateVecs are): one rank's
+    // one is built. The decisions are collective (KSPReset and MatCreateVecs are): one rank's
     // local size can change while the global size and another rank's do not (three ranks or
-    // more).
+    // more), and target is the same on every rank (next_target).
     int resize = matrix && (old_n != n || old_global != n_global) ? 1 : 0;
     PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &resize, 1, MPI_INT, MPI_MAX, comm));
     if (resize) {
         PetscCall(VecDestroy(&solution));
         PetscCall(VecDestroy(&rhs));
     }
-    if (matrix && (resize || !keep_pc)) {
+    // A matrix on arrays[target] has had its arrays overwritten already: it only goes.
+    if (matrix && (resize || target == active_arrays)) {
         PetscCall(KSPReset(ksp));
         PetscCall(MatDestroy(&matrix)); // its arrays are free for the new matrix
         pc_must_rebuild = true;
     }
-    const int target = matrix ? 1 - active_arrays : active_arrays; // matrix alive: the other set
     SplitArrays& a = arrays[target];
-    split_rows(rows, a);
+    if (!arrays_written) split_rows(rows, a);
     // The matrix uses the arrays in place (no copy); MatAssemblyEnd turns the off-diagonal
     // columns into local ones, in place.
     PetscCall(MatCreateMPIAIJWithSplitArrays(comm, n, n, n_global, n_global, a.diag_offset.data(),
@@ -149,50 +156,81 @@ PetscErrorCode PressureSolver::Impl::create_matrix()
     PetscFunctionReturn(0);
 }
 
-PetscErrorCode PressureSolver::Impl::matrix_has_pattern(const PpeRows& next, bool& same) const
+PetscErrorCode PressureSolver::Impl::get_pattern(PpePattern<PetscInt>& p, bool& available) const
 {
-    PetscInt n = 0, n_global = 0, first = 0;
-    Mat blocks[2] = {nullptr, nullptr}; // diagonal (local columns), off-diagonal (via colmap)
-    const PetscInt* colmap = nullptr;
-    const PetscInt* offset[2] = {nullptr, nullptr};
-    const PetscInt* column[2] = {nullptr, nullptr};
-    PetscInt block_rows[2] = {0, 0};
+    Mat diag = nullptr, off = nullptr;
+    PetscInt n_diag_rows = 0, n_off_rows = 0;
     PetscBool done[2] = {PETSC_FALSE, PETSC_FALSE};
 
     PetscFunctionBeginUser;
-    same = false;
+    p = PpePattern<PetscInt>{};
+    available = false;
     if (!matrix || matrix_stale) PetscFunctionReturn(0);
+    PetscInt n = 0, n_global = 0, first = 0;
     PetscCall(MatGetLocalSize(matrix, &n, nullptr));
     PetscCall(MatGetSize(matrix, &n_global, nullptr));
     PetscCall(MatGetOwnershipRange(matrix, &first, nullptr));
-    if (n != next.n_rows || n_global != next.n_global || first != next.first_row)
-        PetscFunctionReturn(0);
-    PetscCall(MatMPIAIJGetSeqAIJ(matrix, &blocks[0], &blocks[1], &colmap));
-    for (int b = 0; b < 2; ++b)
-        PetscCall(MatGetRowIJ(blocks[b], 0, PETSC_FALSE, PETSC_FALSE, &block_rows[b], &offset[b],
-                              &column[b], &done[b]));
-    bool equal = done[0] && done[1] && block_rows[0] == n && block_rows[1] == n;
-    const std::int64_t last = static_cast<std::int64_t>(first) + n;
-    for (PetscInt r = 0; equal && r < n; ++r) {
-        PetscInt d = offset[0][r], o = offset[1][r];
+    PetscCall(MatMPIAIJGetSeqAIJ(matrix, &diag, &off, &p.off_global));
+    PetscCall(MatGetRowIJ(diag, 0, PETSC_FALSE, PETSC_FALSE, &n_diag_rows, &p.diag_offset,
+                          &p.diag_column, &done[0]));
+    PetscCall(MatGetRowIJ(off, 0, PETSC_FALSE, PETSC_FALSE, &n_off_rows, &p.off_offset,
+                          &p.off_column, &done[1]));
+    p.first_row = first;
+    p.n_rows = n;
+    p.n_global = n_global;
+    available = done[0] && done[1] && n_diag_rows == n && n_off_rows == n;
+    if (!available) PetscCall(restore_pattern(p));
+    PetscFunctionReturn(0);
+}
+
+PetscErrorCode PressureSolver::Impl::restore_pattern(PpePattern<PetscInt>& p) const
+{
+    Mat diag = nullptr, off = nullptr;
+    PetscInt n_rows = 0;
+    PetscBool done = PETSC_FALSE;
+
+    PetscFunctionBeginUser;
+    if (p.diag_offset) {
+        PetscCall(MatMPIAIJGetSeqAIJ(matrix, &diag, &off, nullptr));
+        PetscCall(MatRestoreRowIJ(diag, 0, PETSC_FALSE, PETSC_FALSE, &n_rows, &p.diag_offset,
+                                  &p.diag_column, &done));
+        PetscCall(MatRestoreRowIJ(off, 0, PETSC_FALSE, PETSC_FALSE, &n_rows, &p.off_offset,
+                                  &p.off_column, &done));
+    }
+    p = PpePattern<PetscInt>{};
+    PetscFunctionReturn(0);
+}
+
+PetscErrorCode PressureSolver::Impl::matrix_has_pattern(const PpeRows& next, bool& same) const
+{
+    PpePattern<PetscInt> p;
+    bool available = false;
+
+    PetscFunctionBeginUser;
+    same = false;
+    PetscCall(get_pattern(p, available));
+    if (!available) PetscFunctionReturn(0);
+    bool equal = p.n_rows == next.n_rows && p.n_global == next.n_global &&
+                 p.first_row == next.first_row;
+    const std::int64_t first = p.first_row, last = p.first_row + p.n_rows;
+    for (std::int64_t r = 0; equal && r < p.n_rows; ++r) {
+        PetscInt d = p.diag_offset[r], o = p.off_offset[r];
         for (auto e = next.offset[static_cast<std::size_t>(r)];
              equal && e < next.offset[static_cast<std::size_t>(r) + 1]; ++e) {
             const std::int64_t col = next.column[static_cast<std::size_t>(e)];
             if (col >= first && col < last)
-                equal = d < offset[0][r + 1] && column[0][d++] == col - first;
+                equal = d < p.diag_offset[r + 1] && p.diag_column[d++] == col - first;
             else
-                equal = o < offset[1][r + 1] && colmap[column[1][o++]] == col;
+                equal = o < p.off_offset[r + 1] && p.off_global[p.off_column[o++]] == col;
         }
-        equal = equal && d == offset[0][r + 1] && o == offset[1][r + 1];
+        equal = equal && d == p.diag_offset[r + 1] && o == p.off_offset[r + 1];
     }
-    for (int b = 0; b < 2; ++b)
-        PetscCall(MatRestoreRowIJ(blocks[b], 0, PETSC_FALSE, PETSC_FALSE, &block_rows[b],
-                                  &offset[b], &column[b], &done[b]));
+    PetscCall(restore_pattern(p));
     same = equal;
     PetscFunctionReturn(0);
 }
 
-PetscErrorCode PressureSolver::Impl::fill_matrix()
+PetscErrorCode PressureSolver::Impl::fill_matrix(int source, bool from_rows)
 {
     Mat diag = nullptr, off = nullptr;
     PetscScalar* diag_values = nullptr;
@@ -202,7 +240,18 @@ PetscErrorCode PressureSolver::Impl::fill_matrix()
     PetscCall(MatMPIAIJGetSeqAIJ(matrix, &diag, &off, nullptr));
     PetscCall(MatSeqAIJGetArray(diag, &diag_values));
     PetscCall(MatSeqAIJGetArray(off, &off_values));
-    split_values(rows, diag_values, off_values);
+    const SplitArrays& a = arrays[source];
+    if (from_rows) {
+        split_values(rows, diag_values, off_values);
+    } else {   // the values are in place already unless a kept PC's matrix has its own arrays
+        const auto n = static_cast<std::size_t>(rows.n_rows);
+        if (diag_values != a.diag_value.data())
+            std::copy_n(a.diag_value.data(), static_cast<std::size_t>(a.diag_offset[n]),
+                        diag_values);
+        if (off_values != a.off_value.data())
+            std::copy_n(a.off_value.data(), static_cast<std::size_t>(a.off_offset[n]),
+                        off_values);
+    }
     PetscCall(MatSeqAIJRestoreArray(off, &off_values));
     PetscCall(MatSeqAIJRestoreArray(diag, &diag_values));
     // Marks the new values (object state, cached diagonal) without touching the pattern.
@@ -222,27 +271,43 @@ void PressureSolver::assemble(const NeighborList& list, const std::vector<std::i
 
     const RowRange range = row_range(s.comm, n_rows_local);
     std::string error;
+    PpeBlocksResult built;
     bool same = false;
-    std::swap(s.previous_owner, s.rows.owner); // build_ppe_rows refills rows.owner
+    // The same on every rank. An empty system makes no matrix: its (empty) blocks go to the
+    // other set, so the current matrix keeps its arrays and is compared next time.
+    const int target = range.total == 0 ? 1 - s.active_arrays : s.next_target();
+    std::swap(s.previous_owner, s.rows.owner); // the build refills rows.owner
     {
         LogEventScope rows_scope(ppe_log_events().rows);
         // The particles layout keeps a particle's row while it switches between unknown
         // and Dirichlet, which a reused preconditioner needs; it takes one rank.
         const PpeLayout layout = range.n_ranks == 1 && s.pc_refresh > 1 ? PpeLayout::particles
                                                                         : PpeLayout::unknowns;
-        error = build_ppe_rows(list, roles, range.first, n_rows_local, range.total,
-                               lap_coefficient, diag_extra, s.rows, s.rows_scratch, layout);
-        if (error.empty())
+        PpePattern<PetscInt> pattern;
+        bool available = false;
+        throw_on_petsc_error(s.get_pattern(pattern, available),
+                             "PressureSolver::assemble (pattern)");
+        error = build_ppe_blocks<PetscInt>(list, roles, range.first, n_rows_local, range.total,
+                                           lap_coefficient, diag_extra, layout,
+                                           available ? &pattern : nullptr, s.rows,
+                                           s.rows_scratch, s.arrays[target], built);
+        throw_on_petsc_error(s.restore_pattern(pattern), "PressureSolver::assemble (pattern)");
+        if (error.empty() && built.in_blocks)
+            same = built.same_pattern;
+        else if (error.empty() && (!built.blocks_touched || target != s.active_arrays))
             throw_on_petsc_error(s.matrix_has_pattern(s.rows, same),
                                  "PressureSolver::assemble (pattern)");
+        // Otherwise an aborted symmetric build overwrote the matrix's arrays: a new matrix.
     }
     // flags: an error; a new pattern (new matrix); rows that now stand for other particles
     // (a kept preconditioner would be meaningless, so the next solve rebuilds it).
     int flags[3] = {error.empty() ? 0 : 1, same ? 0 : 1,
                     s.rows.owner == s.previous_owner ? 0 : 1};
     MPI_Allreduce(MPI_IN_PLACE, flags, 3, MPI_INT, MPI_MAX, s.comm);
+    if (flags[0] || (flags[1] && target == s.active_arrays)) // the matrix's arrays are rewritten
+        s.matrix_stale = s.matrix != nullptr;
     if (flags[0]) {
-        s.rows = PpeRows{}; // half-built; the matrix is intact and is compared next time
+        s.rows = PpeRows{}; // half-built
         s.assembled = false;
         throw InternalError("PressureSolver::assemble: " +
                             (error.empty() ? std::string("inconsistent input on another rank")
@@ -256,10 +321,16 @@ void PressureSolver::assemble(const NeighborList& list, const std::vector<std::i
     if (range.total > 0) {
         LogEventScope matrix_scope(ppe_log_events().matrix);
         try {
+            // This rank's pattern is the same, another's is not: the blocks still hold the
+            // compacted off-diagonal columns of the matrix before.
+            if (flags[1] && same && built.in_blocks)
+                write_global_off_columns(s.rows_scratch, s.arrays[target]);
             if (flags[1]) // new pattern: a new matrix, created with its values
-                throw_on_petsc_error(s.create_matrix(), "PressureSolver::assemble (create)");
+                throw_on_petsc_error(s.create_matrix(target, built.in_blocks),
+                                     "PressureSolver::assemble (create)");
             else          // same pattern: new values in place
-                throw_on_petsc_error(s.fill_matrix(), "PressureSolver::assemble (fill)");
+                throw_on_petsc_error(s.fill_matrix(target, !built.in_blocks),
+                                     "PressureSolver::assemble (fill)");
         } catch (...) {
             s.rows = PpeRows{};
             s.matrix_stale = true; // it may be half-built: recreate it next time

@@ -50,6 +50,30 @@ struct PpeRows {
     std::int64_t n_isolated = 0;         ///< rows that got the fallback diagonal 1
 };
 
+/// The same rows as PETSc's two CSR blocks (MatCreateMPIAIJWithSplitArrays): the diagonal
+/// block (columns in [first_row, first_row + n_rows), stored as local columns) and the
+/// off-diagonal block (global columns); the columns of every row increasing in both. `Index`
+/// is PETSc's PetscInt (std::int32_t or std::int64_t).
+template <class Index>
+struct PpeBlocks {
+    std::vector<Index> diag_offset, diag_column, off_offset, off_column;
+    std::vector<Real> diag_value, off_value;
+};
+
+/// The pattern of an existing matrix that a new build is compared with. `off_column` holds
+/// local indices into `off_global` (PETSc's compacted off-diagonal block and its colmap).
+/// The arrays may be the very arrays being written (a matrix that uses its blocks in place):
+/// every entry is compared before it is overwritten.
+template <class Index>
+struct PpePattern {
+    std::int64_t first_row = 0, n_rows = 0, n_global = 0;
+    const Index* diag_offset = nullptr;
+    const Index* diag_column = nullptr;
+    const Index* off_offset = nullptr;
+    const Index* off_column = nullptr;
+    const Index* off_global = nullptr;
+};
+
 /// Work space of build_ppe_rows, kept between calls so that a warm build does not allocate.
 /// Its contents between calls are unspecified, except `symmetric_path`.
 struct PpeRowsScratch {
@@ -68,6 +92,7 @@ struct PpeRowsScratch {
     std::vector<std::int32_t> n_below;       ///< off-block entries below the block, per row
     std::vector<std::int64_t> off_offset, off_column; ///< the off-block entries of the rows
     std::vector<Real> off_value;
+    PpeBlocks<std::int64_t> blocks;          ///< build_ppe_rows: the symmetric path's output
 };
 
 /// Fill `rows` for the owned particles [0, list.n_rows()). `roles` covers owned and ghost
@@ -95,5 +120,45 @@ std::string build_ppe_rows(const NeighborList& list, const std::vector<std::int6
                            Real lap_coefficient, const std::vector<Real>& diag_extra,
                            PpeRows& rows, PpeRowsScratch& scratch,
                            PpeLayout layout = PpeLayout::unknowns);
+
+/// What build_ppe_blocks did.
+struct PpeBlocksResult {
+    /// The rows are in `blocks` (the symmetric path); otherwise they are in rows.column and
+    /// rows.value (the sorted path: periodic images, input that is not symmetric), and
+    /// `blocks` is unspecified.
+    bool in_blocks = false;
+    /// in_blocks, and the pattern (sizes, first row, every row's columns) equals the
+    /// reference's. If the blocks are the reference's own arrays and this is false, they no
+    /// longer hold the reference's pattern.
+    bool same_pattern = false;
+    /// The symmetric path wrote into `blocks` before it found the input not symmetric (so an
+    /// aliased reference no longer holds its pattern); false when in_blocks.
+    bool blocks_touched = false;
+};
+
+/// build_ppe_rows writing PETSc's blocks directly (no rows.column / rows.value: one copy of
+/// the matrix fewer, issue 6), comparing the pattern with `reference` (null: none) on the
+/// way. rows gets everything else (owner, role, offset, n_diagonal, n_off_diagonal,
+/// n_isolated, sizes). Arrays of `blocks` are reallocated only when they must grow, which
+/// they need not while the pattern equals the reference's. "" or an error (rows and blocks
+/// are then unspecified).
+template <class Index>
+std::string build_ppe_blocks(const NeighborList& list, const std::vector<std::int64_t>& roles,
+                             std::int64_t first_row, std::int64_t n_rows,
+                             std::int64_t n_global, Real lap_coefficient,
+                             const std::vector<Real>& diag_extra, PpeLayout layout,
+                             const PpePattern<Index>* reference, PpeRows& rows,
+                             PpeRowsScratch& scratch, PpeBlocks<Index>& blocks,
+                             PpeBlocksResult& result);
+
+/// The off-diagonal block's global columns, after a build_ppe_blocks that kept an aliased
+/// reference's compacted ones (same_pattern) when a new matrix must be made all the same
+/// (another rank's pattern changed). Valid until the next build with `scratch`.
+template <class Index>
+void write_global_off_columns(const PpeRowsScratch& scratch, PpeBlocks<Index>& blocks)
+{
+    for (std::size_t e = 0; e < scratch.off_column.size(); ++e)
+        blocks.off_column[e] = static_cast<Index>(scratch.off_column[e]);
+}
 
 } // namespace mpsflow

@@ -4,6 +4,7 @@
 #include <petscksp.h>
 
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "mpsflow/ppe/ppe_rows.hpp"
@@ -43,10 +44,8 @@ class LogEventScope {
 
 /// CSR arrays of PETSc's diagonal (local columns) and off-diagonal (global columns) blocks;
 /// a matrix made by MatCreateMPIAIJWithSplitArrays uses them in place for its lifetime.
-struct SplitArrays {
-    std::vector<PetscInt> diag_offset, diag_column, off_offset, off_column;
-    std::vector<PetscScalar> diag_value, off_value;
-};
+using SplitArrays = PpeBlocks<PetscInt>;
+static_assert(std::is_same_v<PetscScalar, Real>, "the PPE blocks hold PetscScalar values");
 
 struct PressureSolver::Impl {
     MPI_Comm comm = MPI_COMM_NULL;
@@ -54,7 +53,10 @@ struct PressureSolver::Impl {
     Mat matrix = nullptr;
     ::Vec solution = nullptr; // ::Vec is PETSc's; mpsflow::Vec is the small vector
     ::Vec rhs = nullptr;
-    PpeRows rows;           ///< rows of the current matrix (rebuilt in place by assemble())
+    /// The current matrix's rows: owners, roles, sizes and counts; their entries are in
+    /// arrays[active_arrays] (rows.column and rows.value stay empty) unless the sorted path
+    /// built them (periodic images).
+    PpeRows rows;
     std::vector<LocalIndex> previous_owner; ///< rows.owner of the assembly before
     int matrix_creations = 0;
     bool matrix_stale = false;      ///< a create or fill failed: the next assembly makes a new matrix
@@ -75,13 +77,23 @@ struct PressureSolver::Impl {
     ~Impl();
     /// Configure the KSP: config defaults, then the options file, then the options database.
     PetscErrorCode create_ksp(const SolverConfig& config);
-    /// Create the matrix for `rows` (pattern and values), vectors if the sizes changed.
-    PetscErrorCode create_matrix();
+    /// Create the matrix from arrays[target] (split from `rows` first unless
+    /// `arrays_written`), vectors if the sizes changed. A matrix that uses arrays[target] is
+    /// released first; one that uses the other set stays alive until the KSP takes the new one.
+    PetscErrorCode create_matrix(int target, bool arrays_written);
+    /// Which array set the next assembly writes: the current matrix's own, unless a kept
+    /// preconditioner needs that matrix alive (pc_refresh > 1).
+    int next_target() const;
+    /// The current matrix's pattern (its blocks' arrays and colmap, no copy); `available` is
+    /// false without a usable matrix. Give it back with restore_pattern.
+    PetscErrorCode get_pattern(PpePattern<PetscInt>& pattern, bool& available) const;
+    PetscErrorCode restore_pattern(PpePattern<PetscInt>& pattern) const;
     /// Whether the current matrix has the sizes, ownership range and column pattern of
-    /// `rows` (compared with the matrix's own arrays: no second copy of the rows is kept).
+    /// `rows` (rows.column, the sorted path; compared with the matrix's own arrays).
     PetscErrorCode matrix_has_pattern(const PpeRows& next, bool& same) const;
-    /// Write the values of `rows` into the matrix (same pattern).
-    PetscErrorCode fill_matrix();
+    /// The values of the current pattern into the matrix: from arrays[source] (copied unless
+    /// they are the matrix's own), or from `rows` (the sorted path).
+    PetscErrorCode fill_matrix(int source, bool from_rows);
     PetscErrorCode solve(const std::vector<Real>& rhs_owned, std::vector<Real>& pressure,
                          SolveResult& result);
     PetscErrorCode describe(std::string& text) const;

@@ -26,6 +26,8 @@ struct LatticeSpec {
     int ny = 30;
     Real radius = 3.1;          ///< r_e,lap (and the neighbour-list radius)
     Real pattern_radius = 0;    ///< if > 0, w_lap is zero beyond it (pattern shrinks)
+    int pattern_columns = 0;    ///< if > 0, pattern_radius holds only for pairs in columns
+                                ///< ix < pattern_columns (one rank's rows change)
     Real jitter = 0.1;          ///< position perturbation amplitude
     Real coefficient = 0.37;    ///< c
     Real k = 0;                 ///< diag_extra for every owned particle
@@ -59,9 +61,12 @@ class LatticeProblem {
     }
 
     const LatticeSpec& spec() const { return spec_; }
-    Real weight(Real r) const
+    /// w_lap of the pair of lattice particles g, h at distance r.
+    Real weight(std::int64_t g, std::int64_t h, Real r) const
     {
-        if (spec_.pattern_radius > 0 && r >= spec_.pattern_radius) return 0.0;
+        const bool cut = spec_.pattern_columns <= 0 ||
+                         (g / spec_.ny < spec_.pattern_columns && h / spec_.ny < spec_.pattern_columns);
+        if (spec_.pattern_radius > 0 && r >= spec_.pattern_radius && cut) return 0.0;
         return kernel(r, spec_.radius);
     }
 
@@ -103,7 +108,8 @@ class LatticeProblem {
             if (global_category[static_cast<std::size_t>(g)] != 0) continue;
             count += 1;
             for_each_neighbour(g, [&](std::int64_t h, Real r) {
-                if (global_category[static_cast<std::size_t>(h)] == 0 && weight(r) != 0) count += 1;
+                if (global_category[static_cast<std::size_t>(h)] == 0 && weight(g, h, r) != 0)
+                    count += 1;
             });
         }
         return count;
@@ -212,13 +218,14 @@ class LatticeProblem {
         list.w.clear();
         list.w_lap.clear();
         for (LocalIndex i = 0; i < n_owned; ++i) {
-            for_each_neighbour(id[static_cast<std::size_t>(i)], [&](std::int64_t h, Real r) {
+            const std::int64_t g = id[static_cast<std::size_t>(i)];
+            for_each_neighbour(g, [&](std::int64_t h, Real r) {
                 const LocalIndex j = local_of[static_cast<std::size_t>(h)];
                 if (j < 0) return; // cannot happen when the halo is wide enough
                 list.index.push_back(j);
                 list.distance.push_back(r);
                 list.w.push_back(kernel(r, 2.1));
-                list.w_lap.push_back(weight(r));
+                list.w_lap.push_back(weight(g, h, r));
             });
             list.offset.push_back(static_cast<std::int64_t>(list.index.size()));
         }
@@ -242,7 +249,7 @@ class LatticeProblem {
             Real sum = 0;
             for_each_neighbour(g, [&](std::int64_t h, Real r) {
                 if (global_category[static_cast<std::size_t>(h)] == kExcluded) return;
-                sum += weight(r) * (pi - p_star(h));
+                sum += weight(g, h, r) * (pi - p_star(h));
             });
             exact[static_cast<std::size_t>(i)] = pi;
             rhs[static_cast<std::size_t>(i)] = c * sum + spec_.k * pi;

@@ -170,6 +170,31 @@ TEST(PressureSolver, ReusesMatrixUntilThePatternChanges)
     }());
 }
 
+TEST(PressureSolver, PatternChangesOnOneRankOnly)
+{
+    // The rows are written into the matrix's own arrays and compared on the way; a rank whose
+    // rows did not change keeps PETSc's compacted off-diagonal columns until it learns that
+    // another rank's did, and must then give the new matrix global columns again. On 2 ranks
+    // the pairs that lose their entries lie in columns 0-4, all on rank 0 and away from rank
+    // 1's ghosts (columns 11-14), so rank 1's rows are unchanged.
+    PressureSolver solver(MPI_COMM_WORLD, SolverConfig{});
+    SolveResult result;
+    LatticeSpec spec;
+    const LatticeProblem p1(MPI_COMM_WORLD, spec);
+    ASSERT_LT(solve_relative_error(solver, p1, result), 1e-6);
+    spec.pattern_radius = 2.6;
+    spec.pattern_columns = 5;
+    const LatticeProblem p2(MPI_COMM_WORLD, spec);
+    EXPECT_LT(p2.expected_nonzeros(), p1.expected_nonzeros()) << "the pattern must change";
+    EXPECT_LT(solve_relative_error(solver, p2, result), 1e-6);
+    EXPECT_EQ(solver.matrix_creations(), 2);
+    EXPECT_EQ(solver.check_matrix().nonzeros, p2.expected_nonzeros());
+    // Back to p1: rank 1's rows again unchanged.
+    EXPECT_LT(solve_relative_error(solver, p1, result), 1e-6);
+    EXPECT_EQ(solver.matrix_creations(), 3);
+    EXPECT_EQ(solver.check_matrix().nonzeros, p1.expected_nonzeros());
+}
+
 TEST(PressureSolver, NewPatternKeepsTheAmgOptions)
 {
     // A new pattern resets the KSP (to free the old matrix first); the BoomerAMG options must

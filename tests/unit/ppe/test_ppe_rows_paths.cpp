@@ -11,46 +11,12 @@
 #include "mpsflow/neighbor/neighbor_list.hpp"
 #include "mpsflow/ppe/ppe_rows.hpp"
 #include "mpsflow/ppe/pressure_solver.hpp"
+#include "ppe_cloud.hpp"
 
 using namespace mpsflow;
+using namespace mpsflow::test;
 
 namespace {
-
-constexpr Real kRadius = 3.1;
-constexpr Real kC = 0.37;
-
-Real weight(Real r) { return r < kRadius && r > 0 ? kRadius / r - 1.0 : 0.0; }
-
-/// A jittered nx x ny lattice; roles: every 7th particle excluded, every 5th Dirichlet, the
-/// others unknowns numbered from `first_row` in particle order.
-struct Cloud {
-    std::vector<VecD> position;
-    std::vector<std::int64_t> roles;
-    std::int64_t n_unknowns = 0;
-    NeighborList list;
-
-    Cloud(int nx, int ny, std::int64_t first_row, unsigned seed)
-    {
-        std::mt19937 gen(seed);
-        std::uniform_real_distribution<Real> jitter(-0.2, 0.2);
-        for (int ix = 0; ix < nx; ++ix)
-            for (int iy = 0; iy < ny; ++iy) {
-                const auto k = position.size();
-                position.push_back(VecD{ix + jitter(gen), iy + jitter(gen)});
-                roles.push_back(k % 7 == 3 ? kExcluded : k % 5 == 1 ? kDirichlet : 0);
-            }
-        for (auto& role : roles)
-            if (role == 0) role = first_row + n_unknowns++;
-        list.build(position, static_cast<LocalIndex>(position.size()), kRadius);
-        weigh();
-    }
-    void weigh()
-    {
-        list.w_lap.resize(list.distance.size());
-        for (std::size_t p = 0; p < list.distance.size(); ++p)
-            list.w_lap[p] = weight(list.distance[p]);
-    }
-};
 
 using Row = std::map<std::int64_t, Real>;
 
@@ -180,39 +146,11 @@ TEST(PpeRowsPaths, AsymmetricPatternFallsBackToSorting)
 // below and above this rank's block; the middle columns are owned.
 TEST(PpeRowsPaths, GhostColumnsBelowAndAboveTheBlock)
 {
-    const int nx = 15, ny = 9;
-    Cloud cloud(nx, ny, 0, 4);
-    // Reorder: owned = columns 4..10 (particles first), ghosts after; renumber the unknowns.
-    std::vector<std::size_t> order;
-    for (int pass = 0; pass < 2; ++pass)
-        for (std::size_t k = 0; k < cloud.position.size(); ++k) {
-            const int ix = static_cast<int>(k) / ny;
-            if ((ix >= 4 && ix <= 10) == (pass == 0)) order.push_back(k);
-        }
-    std::vector<VecD> position;
-    std::vector<std::int64_t> roles;
-    for (std::size_t k : order) {
-        position.push_back(cloud.position[k]);
-        roles.push_back(cloud.roles[k] >= 0 ? 0 : cloud.roles[k]);
-    }
-    const auto n_owned = static_cast<LocalIndex>(7 * ny);
-    // Unknown numbering: ghosts left of the slab, then the owned block, then ghosts right.
-    std::int64_t next = 0, first = 0;
-    for (int side = 0; side < 3; ++side) {
-        if (side == 1) first = next;
-        for (std::size_t k = 0; k < order.size(); ++k) {
-            const int ix = static_cast<int>(order[k]) / ny;
-            const int s = ix < 4 ? 0 : ix <= 10 ? 1 : 2;
-            if (s == side && roles[k] >= 0) roles[k] = next++;
-        }
-    }
-    std::int64_t n_rows = 0;
-    for (LocalIndex i = 0; i < n_owned; ++i) n_rows += roles[static_cast<std::size_t>(i)] >= 0;
-    cloud.position = position;
-    cloud.roles = roles;
-    cloud.list.build(cloud.position, n_owned, kRadius);
-    cloud.weigh();
-
+    // Owned: lattice columns 4..10 of 15.
+    const Slab slab(15, 9, 4, 10, 4);
+    const Cloud& cloud = slab.cloud;
+    const LocalIndex n_owned = slab.n_owned;
+    const std::int64_t first = slab.first, n_rows = slab.n_rows, next = slab.n_global;
     PpeRows rows;
     PpeRowsScratch scratch;
     ASSERT_EQ(build_ppe_rows(cloud.list, cloud.roles, first, n_rows, next, kC, {}, rows, scratch),
