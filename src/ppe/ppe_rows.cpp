@@ -217,27 +217,13 @@ std::string build_ppe_rows(const NeighborList& list, const std::vector<std::int6
                            Real lap_coefficient, const std::vector<Real>& diag_extra,
                            PpeRows& rows, PpeRowsScratch& scratch, PpeLayout layout)
 {
-    Columns columns;
-    scratch.symmetric_path = false;
-    if (std::string error = prepare(list, roles, first_row, n_rows, n_global, lap_coefficient,
-                                    diag_extra, layout, rows, scratch, columns);
-        !error.empty())
-        return error;
-    const RowScan scan{list, roles, diag_extra, scratch.code.data(), scratch.code.size(),
-                       lap_coefficient};
-    if (!columns.shared) {
-        std::string error;
-        bool same = false;
-        if (build_blocks_symmetric<std::int64_t>(scan, columns, rows, scratch, scratch.blocks,
-                                                 nullptr, same, error)) {
-            if (!error.empty()) return error;
-            merge_blocks(scratch.blocks, scratch, rows);
-            scratch.symmetric_path = true;
-            return "";
-        }
-        rows.n_isolated = 0; // not symmetric after all: start again, sorting
-    }
-    return build_rows_sorted(scan, columns, rows, scratch);
+    PpeBlocksResult result;
+    std::string error =
+        build_ppe_blocks<std::int64_t>(list, roles, first_row, n_rows, n_global, lap_coefficient,
+                                       diag_extra, layout, nullptr, rows, scratch,
+                                       scratch.blocks, result);
+    if (error.empty() && result.in_blocks) merge_blocks(scratch.blocks, scratch, rows);
+    return error;
 }
 
 template <class Index>

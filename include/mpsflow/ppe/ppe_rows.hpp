@@ -1,7 +1,7 @@
 #pragma once
-// The rows of the pressure Poisson matrix owned by one rank, in CSR form with global columns.
-// Plain C++ (no PETSc): pressure_solver inserts these rows into its PETSc matrix, and tests
-// can inspect them directly.
+// The rows of the pressure Poisson matrix owned by one rank: in CSR form with global columns
+// (build_ppe_rows, which tests inspect directly), or as PETSc's two CSR blocks written in place
+// of the current matrix's (build_ppe_blocks, what pressure_solver uses). Plain C++ (no PETSc).
 //
 // For local row r (global row first_row + r) of owned particle i = owner[r]:
 //     A_ii = c * sum_{j unknown or Dirichlet} w_lap_ij + k_i,     A_ij = -c * w_lap_ij
