@@ -3,11 +3,11 @@
 and the resolution study, from finished runs of cases/spillway.
 
     python3 scripts/validation/plot_spillway.py --runs S10 S15 S20 [--windows 3 4 2.5 3.5 3 4]
-        [--fields S20] [--out docs/figures] [--json docs/data/spillway_resolution.json]
+        [--fields S20] [--frame -1] [--out docs/figures] [--json docs/data/spillway_resolution.json]
 
 --runs: run directories (summary.json, probes.csv, particle frames), coarse to fine; --windows:
 one [t0, t1] pair per run (default: the last second of each). Writes into --out:
-- spillway_fields.png: the last frame of --fields (default: the finest run), pressure in units
+- spillway_fields.png: frame --frame (default: the last) of --fields (default: the finest run), pressure in units
   of rho g Hd and speed in units of sqrt(g Hd), one dot per particle, the wall particles black;
 - spillway_profile.png: the time-mean water surface of every run (the `surface.*` probes) over
   the wall profile, with the level Hd above the crest that the WES design head means;
@@ -31,10 +31,11 @@ FLUID, WALL, INLET = 0, 1, 3  # particle kinds in the frames (include/mpsflow/co
 C_WES = 2.225  # m^0.5/s, design head, vertical face, high overflow (cases/spillway/README.md)
 
 
-def last_frame(run):
+def frame(run, index=-1):
+    """Particle frame number `index` of a run (default: the last) and its time."""
     import h5py
     import numpy as np
-    path = sorted(glob.glob(os.path.join(run, 'particles_*.h5')))[-1]
+    path = sorted(glob.glob(os.path.join(run, 'particles_*.h5')))[index]
     with h5py.File(path, 'r') as f:
         return {k: np.array(f[k]) for k in ('position', 'velocity', 'pressure', 'kind')}, \
             float(f.attrs['time'])
@@ -52,6 +53,8 @@ def main():
     ap.add_argument('--runs', nargs='+', required=True)
     ap.add_argument('--windows', nargs='*', type=float, default=[])
     ap.add_argument('--fields')
+    ap.add_argument('--frame', type=int, default=-1,
+                    help='which frame of --fields to draw (Python index; default -1, the last)')
     ap.add_argument('--out', default='docs/figures')
     ap.add_argument('--json')
     a = ap.parse_args()
@@ -90,7 +93,7 @@ def main():
 
     # --- fields
     fields_run = a.fields or a.runs[-1]
-    fr, t_frame = last_frame(fields_run)
+    fr, t_frame = frame(fields_run, a.frame)
     _, fcase = SM.load_case(fields_run)
     fhd = float(SM.wes_params(fcase)['design_head'])
     rho, g = fcase['physics']['density'], abs(fcase['physics']['gravity'][1])
