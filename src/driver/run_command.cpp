@@ -17,6 +17,7 @@
 #include "mpsflow/driver/restart.hpp"
 #include "mpsflow/driver/run_directory.hpp"
 #include "mpsflow/driver/run_summary.hpp"
+#include "mpsflow/driver/step_to_end.hpp"
 #include "mpsflow/output/frame_writer.hpp"
 #include "mpsflow/ppe/versions.hpp"
 #include "mpsflow/time/simulation.hpp"
@@ -110,7 +111,7 @@ int run_steps(Run& r)
     const double wall_interval = config.output.checkpoint_wall_interval;
     StepSnapshot snapshot;
     while (r.sim.time() < end - 1e-12 * end) {
-        const Real dt = std::min(r.sim.next_dt(), end - r.sim.time());
+        const Real dt = step_to_end(r.sim.next_dt(), r.sim.time(), end);
         const GuardedStep g = guarded_step(r.sim, snapshot, dt);
         count_step(g, r.sim, r.tot);
         if (r.sim.step_count() % config.probes_every == 0)
