@@ -46,6 +46,24 @@ PpePattern<Index> pattern_of(const PpeRows& rows, const PpeBlocks<Index>& b,
     return p;
 }
 
+/// build_ppe_blocks on a slab (unknowns layout, no diag_extra) with coefficient c.
+template <class Index>
+std::string build(const Slab& slab, Real c, const PpePattern<Index>* ref, PpeRows& meta,
+                  PpeRowsScratch& scratch, PpeBlocks<Index>& blocks, PpeBlocksResult& result,
+                  std::int64_t extra_global = 0)
+{
+    return build_ppe_blocks<Index>(slab.cloud.list, slab.cloud.roles, slab.first, slab.n_rows,
+                                   slab.n_global + extra_global, c, {}, PpeLayout::unknowns, ref,
+                                   meta, scratch, blocks, result);
+}
+
+/// build_ppe_rows on a slab with coefficient c.
+std::string build_rows(const Slab& slab, Real c, PpeRows& rows)
+{
+    return build_ppe_rows(slab.cloud.list, slab.cloud.roles, slab.first, slab.n_rows,
+                          slab.n_global, c, {}, rows);
+}
+
 /// The blocks hold exactly the rows of build_ppe_rows (global columns in the off block).
 template <class Index>
 void expect_blocks_equal_rows(const PpeBlocks<Index>& b, const PpeRows& rows)
@@ -90,10 +108,7 @@ void blocks_equal_rows()
               "");
     PpeBlocks<Index> blocks;
     PpeBlocksResult result;
-    ASSERT_EQ(build_ppe_blocks<Index>(c.list, c.roles, slab.first, slab.n_rows, slab.n_global, kC,
-                                      {}, PpeLayout::unknowns, nullptr, meta, scratch, blocks,
-                                      result),
-              "");
+    ASSERT_EQ(build<Index>(slab, kC, nullptr, meta, scratch, blocks, result), "");
     EXPECT_TRUE(result.in_blocks);
     EXPECT_FALSE(result.same_pattern); // no reference
     EXPECT_TRUE(meta.column.empty());  // one copy of the matrix: the blocks
@@ -110,32 +125,23 @@ template <class Index>
 void aliased_reference_same_pattern()
 {
     const Slab slab(15, 9, 4, 10, 5);
-    const Cloud& c = slab.cloud;
     PpeRows meta, rows;
     PpeRowsScratch scratch;
     PpeBlocks<Index> blocks;
     PpeBlocksResult result;
-    ASSERT_EQ(build_ppe_blocks<Index>(c.list, c.roles, slab.first, slab.n_rows, slab.n_global, kC,
-                                      {}, PpeLayout::unknowns, nullptr, meta, scratch, blocks,
-                                      result),
-              "");
+    ASSERT_EQ(build<Index>(slab, kC, nullptr, meta, scratch, blocks, result), "");
     const auto n_off = static_cast<std::size_t>(blocks.off_offset.back());
     const std::vector<Index> colmap = compact_off_columns(blocks, n_off);
     const std::vector<Index> compacted(blocks.off_column.begin(), blocks.off_column.end());
     const Real* diag_before = blocks.diag_value.data();
     const PpePattern<Index> ref = pattern_of(meta, blocks, colmap);
-    ASSERT_EQ(build_ppe_blocks<Index>(c.list, c.roles, slab.first, slab.n_rows, slab.n_global,
-                                      2 * kC, {}, PpeLayout::unknowns, &ref, meta, scratch,
-                                      blocks, result),
-              "");
+    ASSERT_EQ(build<Index>(slab, 2 * kC, &ref, meta, scratch, blocks, result), "");
     EXPECT_TRUE(result.in_blocks);
     EXPECT_TRUE(result.same_pattern);
     EXPECT_EQ(blocks.diag_value.data(), diag_before); // in place, not reallocated
     EXPECT_EQ(blocks.off_column, compacted);            // PETSc's columns left alone
     // The values are those of a fresh build with 2 kC.
-    ASSERT_EQ(build_ppe_rows(c.list, c.roles, slab.first, slab.n_rows, slab.n_global, 2 * kC, {},
-                             rows),
-              "");
+    ASSERT_EQ(build_rows(slab, 2 * kC, rows), "");
     write_global_off_columns(scratch, blocks); // what the solver does if another rank changed
     expect_blocks_equal_rows(blocks, rows);
 }
@@ -164,24 +170,14 @@ void aliased_reference_new_pattern(bool other_positions)
     PpeRowsScratch scratch;
     PpeBlocks<Index> blocks;
     PpeBlocksResult result;
-    const Cloud& c0 = slab.cloud;
-    ASSERT_EQ(build_ppe_blocks<Index>(c0.list, c0.roles, slab.first, slab.n_rows, slab.n_global,
-                                      kC, {}, PpeLayout::unknowns, nullptr, meta, scratch,
-                                      blocks, result),
-              "");
+    ASSERT_EQ(build<Index>(slab, kC, nullptr, meta, scratch, blocks, result), "");
     const std::vector<Index> colmap =
         compact_off_columns(blocks, static_cast<std::size_t>(blocks.off_offset.back()));
     const PpePattern<Index> ref = pattern_of(meta, blocks, colmap);
-    const Cloud& c1 = changed.cloud;
-    ASSERT_EQ(build_ppe_blocks<Index>(c1.list, c1.roles, changed.first, changed.n_rows,
-                                      changed.n_global, kC, {}, PpeLayout::unknowns, &ref, meta,
-                                      scratch, blocks, result),
-              "");
+    ASSERT_EQ(build<Index>(changed, kC, &ref, meta, scratch, blocks, result), "");
     EXPECT_TRUE(result.in_blocks);
     EXPECT_FALSE(result.same_pattern);
-    ASSERT_EQ(build_ppe_rows(c1.list, c1.roles, changed.first, changed.n_rows, changed.n_global,
-                             kC, {}, rows),
-              "");
+    ASSERT_EQ(build_rows(changed, kC, rows), "");
     expect_blocks_equal_rows(blocks, rows);
 }
 
@@ -198,31 +194,20 @@ TEST(PpeBlocks, CopiedReferenceIsComparedToo)
 {
     // A reference in other arrays (a kept preconditioner's matrix): same and new pattern.
     const Slab slab(15, 9, 4, 10, 8);
-    const Cloud& c = slab.cloud;
     PpeRows meta;
     PpeRowsScratch scratch;
     PpeBlocks<std::int32_t> first, second;
     PpeBlocksResult result;
-    ASSERT_EQ(build_ppe_blocks<std::int32_t>(c.list, c.roles, slab.first, slab.n_rows,
-                                             slab.n_global, kC, {}, PpeLayout::unknowns, nullptr,
-                                             meta, scratch, first, result),
-              "");
+    ASSERT_EQ(build<std::int32_t>(slab, kC, nullptr, meta, scratch, first, result), "");
     const std::vector<std::int32_t> colmap =
         compact_off_columns(first, static_cast<std::size_t>(first.off_offset.back()));
     const PpePattern<std::int32_t> ref = pattern_of(meta, first, colmap);
-    ASSERT_EQ(build_ppe_blocks<std::int32_t>(c.list, c.roles, slab.first, slab.n_rows,
-                                             slab.n_global, kC, {}, PpeLayout::unknowns, &ref,
-                                             meta, scratch, second, result),
-              "");
+    ASSERT_EQ(build<std::int32_t>(slab, kC, &ref, meta, scratch, second, result), "");
     EXPECT_TRUE(result.same_pattern);
     PpeRows rows;
-    ASSERT_EQ(build_ppe_rows(c.list, c.roles, slab.first, slab.n_rows, slab.n_global, kC, {}, rows),
-              "");
+    ASSERT_EQ(build_rows(slab, kC, rows), "");
     expect_blocks_equal_rows(second, rows); // global columns: the arrays are not the reference's
     // One more unknown row count: not the same.
-    ASSERT_EQ(build_ppe_blocks<std::int32_t>(c.list, c.roles, slab.first, slab.n_rows,
-                                             slab.n_global + 1, kC, {}, PpeLayout::unknowns, &ref,
-                                             meta, scratch, second, result),
-              "");
+    ASSERT_EQ(build<std::int32_t>(slab, kC, &ref, meta, scratch, second, result, 1), "");
     EXPECT_FALSE(result.same_pattern);
 }
