@@ -129,20 +129,6 @@ Columns make_codes(const std::vector<std::int64_t>& roles, LocalIndex n_owned,
     return out;
 }
 
-} // namespace
-
-std::string build_ppe_rows(const NeighborList& list, const std::vector<std::int64_t>& roles,
-                           std::int64_t first_row, std::int64_t n_rows, std::int64_t n_global,
-                           Real lap_coefficient, const std::vector<Real>& diag_extra,
-                           PpeRows& rows)
-{
-    PpeRowsScratch scratch;
-    return build_ppe_rows(list, roles, first_row, n_rows, n_global, lap_coefficient, diag_extra,
-                          rows, scratch, PpeLayout::unknowns);
-}
-
-namespace {
-
 /// The checks, rows.owner / rows.role / sizes and the column codes shared by both outputs.
 /// "" or an error message.
 std::string prepare(const NeighborList& list, const std::vector<std::int64_t>& roles,
@@ -215,6 +201,16 @@ void merge_blocks(const PpeBlocks<std::int64_t>& b, const PpeRowsScratch& s, Ppe
 std::string build_ppe_rows(const NeighborList& list, const std::vector<std::int64_t>& roles,
                            std::int64_t first_row, std::int64_t n_rows, std::int64_t n_global,
                            Real lap_coefficient, const std::vector<Real>& diag_extra,
+                           PpeRows& rows)
+{
+    PpeRowsScratch scratch;
+    return build_ppe_rows(list, roles, first_row, n_rows, n_global, lap_coefficient, diag_extra,
+                          rows, scratch, PpeLayout::unknowns);
+}
+
+std::string build_ppe_rows(const NeighborList& list, const std::vector<std::int64_t>& roles,
+                           std::int64_t first_row, std::int64_t n_rows, std::int64_t n_global,
+                           Real lap_coefficient, const std::vector<Real>& diag_extra,
                            PpeRows& rows, PpeRowsScratch& scratch, PpeLayout layout)
 {
     PpeBlocksResult result;
@@ -256,7 +252,7 @@ std::string build_ppe_blocks(const NeighborList& list, const std::vector<std::in
             return "";
         }
         result.blocks_touched = true;
-        rows.n_isolated = 0;
+        rows.n_isolated = 0; // not symmetric after all: start again, sorting
     }
     return build_rows_sorted(scan, columns, rows, scratch);
 }
