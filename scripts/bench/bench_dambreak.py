@@ -6,7 +6,10 @@ iterations, and the front error against Martin & Moyce (1952). Each configuratio
 --repeat times and the median wall time is reported (the machine is shared and noisy).
 
     python3 scripts/bench/bench_dambreak.py [--repeat 3] [--spacings 0.008 0.004 0.002] [--ranks 1 2]
-                                      [--csv docs/data/bench_dambreak.csv]
+                                      [--csv docs/data/bench_dambreak.csv] [--set KEY=VALUE ...]
+
+--set passes case overrides to every run (e.g. --set solver.pc_radius=2.5); they are written
+into the CSV's `sets` column.
 """
 import argparse
 import json
@@ -28,13 +31,15 @@ import mpsflow_metrics as metrics  # noqa: E402
 L, G = 0.146, 9.81
 
 
-def run_once(exe, np, l0, out, courant, rtol):
+def run_once(exe, np, l0, out, courant, rtol, sets=()):
     t_end = 3.0 / math.sqrt(2 * G / L) + 0.005
     cmd = [os.path.join(SCRIPTS, 'mpirun.sh'), '-n', str(np), exe, 'run',
            os.path.join(ROOT, 'cases', 'dambreak', 'dambreak.yaml'), '--out', out, '--overwrite',
            '--set', 'spacing=%g' % l0, '--set', 'time.end=%g' % t_end,
            '--set', 'time.courant=%g' % courant, '--set', 'solver.rtol=%g' % rtol,
            '--set', 'output.interval=%g' % t_end]
+    for kv in sets:
+        cmd += ['--set', kv]
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
     with open(os.path.join(out, 'summary.json')) as f:
         s = json.load(f)
@@ -54,6 +59,8 @@ def main():
     ap.add_argument('--rtol', type=float, default=1e-8)
     ap.add_argument('--work', default=os.path.join(ROOT, 'runs', 'bench'))
     ap.add_argument('--csv', default=None)
+    ap.add_argument('--set', action='append', default=[], metavar='KEY=VALUE',
+                    help='case override for every run (repeatable)')
     args = ap.parse_args()
     rows = []
     for l0 in args.spacings:
@@ -61,7 +68,7 @@ def main():
             walls, last = [], None
             for r in range(args.repeat):
                 out = os.path.join(args.work, 'db_%g_np%d' % (l0, np))
-                s, e = run_once(args.exe, np, l0, out, args.courant, args.rtol)
+                s, e = run_once(args.exe, np, l0, out, args.courant, args.rtol, args.set)
                 walls.append(s['wall_time_s'])
                 last = (s, e)
                 print('l0 %g np %d run %d: %.2f s' % (l0, np, r, s['wall_time_s']), file=sys.stderr)
@@ -83,6 +90,7 @@ def main():
                 'front_error_unshifted': round(e['unshifted'], 4),
                 'front_error_shifted': round(e['shifted'], 4), 'front_shift': e['shift'],
                 'commit': s['provenance']['commit'],
+                'sets': ' '.join(args.set),
             })
     rows_csv.write_rows(None, rows)
     if args.csv:

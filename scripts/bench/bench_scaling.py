@@ -5,7 +5,7 @@ on 1 and 2 ranks.
 
     python3 scripts/bench/bench_scaling.py [--spacings 0.002 0.0011 0.00063 0.00035 0.0002]
         [--ranks 1 2] [--repeat 3] [--repeat-large 2] [--warmup 2] [--work 1.5e6]
-        [--csv docs/data/bench_scaling.csv [--append]] [--exe build/mpsflow]
+        [--csv docs/data/bench_scaling.csv [--append]] [--exe build/mpsflow] [--set KEY=VALUE ...]
 
 The case is cases/dambreak/dambreak.yaml as it stands (original scheme, clamping, collisions,
 PPE CG + BoomerAMG at solver.rtol 1e-8 -- set explicitly, never loosened), refined by
@@ -80,7 +80,7 @@ def parse_log_view(text):
     return events
 
 
-def run_once(exe, np, l0, steps, dt, out):
+def run_once(exe, np, l0, steps, dt, out, sets=()):
     t_end = steps * dt
     if os.path.isdir(out):
         shutil.rmtree(out)
@@ -93,6 +93,8 @@ def run_once(exe, np, l0, steps, dt, out):
            '--set', 'solver.rtol=1e-8', '--set', 'output.interval=0',
            '--set', 'output.fields=[position]', '--set', 'guards.max_particles=100000000',
            '-log_view']
+    for kv in sets:
+        cmd[-1:-1] = ['--set', kv]
     env = dict(os.environ, OMP_NUM_THREADS='1')
     p = subprocess.run(cmd, check=True, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                        text=True, env=env)
@@ -160,6 +162,8 @@ def main():
     ap.add_argument('--csv', default=None)
     ap.add_argument('--append', action='store_true',
                     help='keep the rows already in --csv (a sweep made in several parts)')
+    ap.add_argument('--set', action='append', default=[], metavar='KEY=VALUE',
+                    help='case override for every run (repeatable; in the CSV column sets)')
     args = ap.parse_args()
     rows = []
     if args.append and args.csv and os.path.exists(args.csv):
@@ -174,12 +178,12 @@ def main():
             repeat, r = None, 0
             while True:
                 out = os.path.join(args.out, 'l%g_np%d' % (l0, np))
-                a = run_once(args.exe, np, l0, args.warmup, dt, out + '_A')
+                a = run_once(args.exe, np, l0, args.warmup, dt, out + '_A', args.set)
                 if n is None:
                     n = steps_for(a['s']['particles']['fluid_initial'], args.work)
                     big = a['s']['particles']['fluid_initial'] >= 3e5
                     repeat = args.repeat_large if big else args.repeat
-                b = run_once(args.exe, np, l0, args.warmup + n, dt, out + '_B')
+                b = run_once(args.exe, np, l0, args.warmup + n, dt, out + '_B', args.set)
                 f = per_step(a, b, n)
                 figs.append(f)
                 last_b = b
@@ -232,6 +236,7 @@ def main():
                 'config_wall_s': round(time.time() - t0, 1),
                 'date': time.strftime('%Y-%m-%d'),
                 'commit': s['provenance']['commit'],
+                'sets': ' '.join(args.set),
             })
             rows.append(row)
             if args.csv:   # written after every configuration: a partial sweep is kept

@@ -41,6 +41,11 @@ nlohmann::json make_summary(const Simulation& sim, const RunTotals& tot, const P
     j["ppe"]["solver"] = sim.solver().describe();
     j["ppe"]["pc_refresh"] = sim.solver().pc_refresh();
     j["ppe"]["pc_setups"] = sim.solver().pc_setups();
+    j["ppe"]["pc_radius"] = sim.config().solver.pc_radius;
+    const auto [pc_kept, pc_dropped] = sim.solver().pc_entries();   // collective
+    j["ppe"]["pc_entries_kept"] = pc_kept;
+    j["ppe"]["pc_entries_dropped"] = pc_dropped;
+    j["ppe"]["pc_fallbacks"] = sim.solver().pc_fallbacks();   // the same on every rank
     const DryWallCounts dry = sim.dry_wall_counts();   // collective
     j["ppe"]["dry_walls_mean"] =
         dry.solves > 0 ? static_cast<double>(dry.dry) / static_cast<double>(dry.solves) : 0.0;

@@ -266,6 +266,7 @@ void write_run_control(Writer& w, const CaseConfig& c)
     w.integer("max_it", c.solver.max_it);
     w.text("options_file", c.solver.options_file);
     w.text("dry_wall_rows", c.solver.keep_dry_wall_rows ? "keep" : "skip");
+    w.real("pc_radius", c.solver.pc_radius);
     w.end_map();
     w.begin_map("guards");
     w.text("leak", c.guards.leak == GuardsConfig::Leak::warn ? "warn" : "stop");

@@ -101,6 +101,7 @@ void read_solver(const MapReader& top, SolverConfig& out)
     out.max_it = static_cast<int>(m.integer("max_it")); // the declared range fits an int
     out.options_file = m.has("options_file") ? m.text("options_file") : std::string();
     out.keep_dry_wall_rows = m.choice("dry_wall_rows") == "keep";
+    out.pc_radius = m.real("pc_radius");
 }
 
 void read_guards(const MapReader& top, GuardsConfig& out)

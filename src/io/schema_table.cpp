@@ -341,6 +341,11 @@ void declare_solver_guards(std::vector<D>& v)
                   "dummy-rows walls, wall particles without fluid within r_e,lap: "
                   "skip = no PPE row, keep = the free-surface test's role")
                     .one_of({"skip", "keep"}));
+    v.push_back(D("solver.pc_radius", T::real, "2.5", "l0",
+                  "AMG built from the PPE matrix without pairs farther apart than this "
+                  "(CG still solves the full matrix); 0, or scheme.r_e_lap or more = the full "
+                  "matrix")
+                    .in(ge(0)));
     v.push_back(D("guards", T::map, "", "", "run-time checks"));
     v.push_back(D("guards.leak", T::choice, "warn", "", "on fluid leaking through a wall")
                     .one_of({"warn", "stop"}));

@@ -49,20 +49,17 @@ PressureSolver::Impl::~Impl()
     PetscFinalized(&finalized);
     if (finalized) return; // PETSc already freed everything it owns
     MatDestroy(&matrix);
+    MatDestroy(&pc_matrix);
     VecDestroy(&solution);
     VecDestroy(&rhs);
     KSPDestroy(&ksp);
 }
 
-PetscErrorCode PressureSolver::Impl::solve(const std::vector<Real>& rhs_owned,
-                                           std::vector<Real>& pressure, SolveResult& result)
+PetscErrorCode PressureSolver::Impl::load_vectors(const std::vector<Real>& rhs_owned,
+                                                  const std::vector<Real>& pressure)
 {
     PetscScalar* b = nullptr;
     PetscScalar* x = nullptr;
-    const PetscScalar* xr = nullptr;
-    KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
-    PetscInt iterations = 0;
-    PetscReal residual = 0;
 
     PetscFunctionBeginUser;
     PetscCall(VecGetArray(rhs, &b));
@@ -75,20 +72,52 @@ PetscErrorCode PressureSolver::Impl::solve(const std::vector<Real>& rhs_owned,
     }
     PetscCall(VecRestoreArray(solution, &x));
     PetscCall(VecRestoreArray(rhs, &b));
+    PetscFunctionReturn(0);
+}
+
+PetscErrorCode PressureSolver::Impl::solve(const std::vector<Real>& rhs_owned,
+                                           std::vector<Real>& pressure, SolveResult& result)
+{
+    const PetscScalar* xr = nullptr;
+    KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
+    PetscInt iterations = 0;
+    PetscReal residual = 0;
+
+    PetscFunctionBeginUser;
+    PetscCall(load_vectors(rhs_owned, pressure));
 
     // Rebuild the preconditioner every pc_refresh solves; in between keep the hierarchy of
     // an earlier matrix (a valid SPD preconditioner of the new one as long as the sizes agree;
     // after a size change the PC was reset and is rebuilt whatever the flag says).
     const bool rebuild = pc_must_rebuild || solves_since_setup >= pc_refresh;
+    const bool sparser = rebuild && pc_drop_below > 0;
     PetscCall(KSPSetReusePreconditioner(ksp, rebuild ? PETSC_FALSE : PETSC_TRUE));
     const double t0 = MPI_Wtime();
+    if (sparser) PetscCall(build_pc_matrix());
     PetscCall(KSPSetUp(ksp)); // PCSetUp: the AMG hierarchy for the new matrix
     const double t1 = MPI_Wtime();
     PetscCall(KSPSolve(ksp, rhs, solution));
-    const double t2 = MPI_Wtime();
-
     PetscCall(KSPGetConvergedReason(ksp, &reason));
     PetscCall(KSPGetIterationNumber(ksp, &iterations));
+    double setup_again = 0;
+    if (sparser && reason < 0) {
+        // The sparser matrix gave a poor (or, with a group of unknowns cut off from every
+        // Dirichlet neighbour, singular) preconditioner: the same solve with A itself. The
+        // decision is collective (reason is the same on every rank).
+        ++pc_fallbacks;
+        const PetscInt first_iterations = iterations;
+        PetscCall(KSPSetOperators(ksp, matrix, matrix));
+        PetscCall(load_vectors(rhs_owned, pressure));
+        const double t_again = MPI_Wtime();
+        PetscCall(KSPSetUp(ksp));
+        setup_again = MPI_Wtime() - t_again;
+        PetscCall(KSPSolve(ksp, rhs, solution));
+        PetscCall(KSPGetConvergedReason(ksp, &reason));
+        PetscCall(KSPGetIterationNumber(ksp, &iterations));
+        iterations += first_iterations; // the cost of the solve is both
+    }
+    const double t2 = MPI_Wtime();
+
     PetscCall(KSPGetResidualNorm(ksp, &residual));
     PetscCall(VecGetArrayRead(solution, &xr));
     for (std::size_t r = 0; r < rows.owner.size(); ++r)
@@ -106,9 +135,48 @@ PetscErrorCode PressureSolver::Impl::solve(const std::vector<Real>& rhs_owned,
         pc_must_rebuild = false;
     }
     ++solves_since_setup;
-    result.setup_seconds = assembly_seconds + (t1 - t0);
-    result.solve_seconds = t2 - t1;
+    result.setup_seconds = assembly_seconds + (t1 - t0) + setup_again;
+    result.solve_seconds = t2 - t1 - setup_again;
     assembly_seconds = 0; // reported once
+    PetscFunctionReturn(0);
+}
+
+PetscErrorCode PressureSolver::Impl::build_pc_matrix()
+{
+    PpePattern<PetscInt> pattern;
+    bool available = false;
+    Mat diag = nullptr, off = nullptr;
+    const PetscScalar* diag_values = nullptr;
+    const PetscScalar* off_values = nullptr;
+
+    PetscFunctionBeginUser;
+    // Release the old one first: its arrays are rewritten below.
+    PetscCall(KSPSetOperators(ksp, matrix, matrix));
+    PetscCall(MatDestroy(&pc_matrix));
+    PetscCall(get_pattern(pattern, available));
+    if (!available) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_PLIB, "no matrix to sparsify");
+    PetscCall(MatMPIAIJGetSeqAIJ(matrix, &diag, &off, nullptr));
+    PetscCall(MatSeqAIJGetArrayRead(diag, &diag_values));
+    PetscCall(MatSeqAIJGetArrayRead(off, &off_values));
+    const std::string error = sparsify_blocks<PetscInt>(pattern, diag_values, off_values,
+                                                        pc_drop_below, pc_arrays, pc_sparsify);
+    PetscCall(MatSeqAIJRestoreArrayRead(off, &off_values));
+    PetscCall(MatSeqAIJRestoreArrayRead(diag, &diag_values));
+    const auto n = static_cast<PetscInt>(pattern.n_rows);
+    const auto n_global = static_cast<PetscInt>(pattern.n_global);
+    PetscCall(restore_pattern(pattern));
+    if (!error.empty()) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_PLIB, "%s", error.c_str());
+    SplitArrays& p = pc_arrays;
+    PetscCall(MatCreateMPIAIJWithSplitArrays(comm, n, n, n_global, n_global, p.diag_offset.data(),
+                                             p.diag_column.data(), p.diag_value.data(),
+                                             p.off_offset.data(), p.off_column.data(),
+                                             p.off_value.data(), &pc_matrix));
+    PetscCall(MatSetOptionsPrefix(pc_matrix, "ppe_pc_"));
+    PetscCall(MatSetOption(pc_matrix, MAT_NO_OFF_PROC_ENTRIES, PETSC_TRUE));
+    PetscCall(MatSetOption(pc_matrix, MAT_SYMMETRIC, PETSC_TRUE));
+    PetscCall(MatSetOption(pc_matrix, MAT_SYMMETRY_ETERNAL, PETSC_TRUE));
+    PetscCall(MatSetOption(pc_matrix, MAT_SPD, PETSC_TRUE));
+    PetscCall(KSPSetOperators(ksp, matrix, pc_matrix));
     PetscFunctionReturn(0);
 }
 
@@ -237,6 +305,26 @@ void PressureSolver::set_pc_refresh(int steps)
 {
     require(steps >= 1, "PressureSolver::set_pc_refresh: steps must be >= 1");
     if (!impl_->pc_refresh_from_options) impl_->pc_refresh = steps;
+}
+
+void PressureSolver::set_pc_drop(Real drop_below)
+{
+    require(drop_below >= 0, "PressureSolver::set_pc_drop: drop_below must be >= 0");
+    impl_->pc_drop_below = drop_below;
+}
+
+std::int64_t PressureSolver::pc_fallbacks() const { return impl_->pc_fallbacks; }
+
+std::pair<double, double> PressureSolver::pc_entries() const
+{
+    double local[2] = {0, 0};
+    if (impl_->pc_drop_below > 0) {
+        local[0] = static_cast<double>(impl_->pc_sparsify.kept);
+        local[1] = static_cast<double>(impl_->pc_sparsify.dropped);
+    }
+    double total[2] = {0, 0};
+    MPI_Allreduce(local, total, 2, MPI_DOUBLE, MPI_SUM, impl_->comm);
+    return {total[0], total[1]};
 }
 
 int PressureSolver::pc_refresh() const { return impl_->pc_refresh; }

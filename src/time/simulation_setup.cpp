@@ -10,6 +10,7 @@
 #include "mpsflow/geometry/scene.hpp"
 #include "mpsflow/geometry/wall_offset.hpp"
 #include "mpsflow/geometry/wall_sampling.hpp"
+#include "mpsflow/mps/kernel.hpp"
 #include "mpsflow/mps/operators.hpp"
 #include "mpsflow/time/simulation.hpp"
 #include "mpsflow/time/supported.hpp"
@@ -51,6 +52,12 @@ Simulation::Simulation(const CaseConfig& config, MPI_Comm comm)
     columns_.r_lap = constants_.r_lap;
     columns_.rows = sc.resolved_dummy_rows();
     solver_ = std::make_unique<PressureSolver>(comm_, config_.solver);
+    const Real pc_radius = config_.solver.pc_radius;
+    if (pc_radius > 0 && pc_radius < sc.r_e_lap) {   // at or beyond r_e,lap nothing would go
+        // a_ij = -c w_lap(r_ij), w_lap decreasing in r: |a_ij| < c w_lap(r_pc) <=> r_ij > r_pc.
+        solver_->set_pc_drop(constants_.lap_coefficient *
+                             kernel_weight(sc.kernel, pc_radius * constants_.l0, constants_.r_lap));
+    }
 }
 
 namespace {

@@ -69,11 +69,12 @@ set_tests_properties(regression_spillway_steady PROPERTIES LABELS full TIMEOUT 1
 set(REGRESS_SKIPS ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regress_skips.py
     --exe $<TARGET_FILE:mpsflow_exe> --mpirun ${MPIEXEC_EXECUTABLE}
     --work ${CMAKE_BINARY_DIR}/regression)
-foreach(check dry_walls pipeline)
+foreach(check dry_walls pipeline pc_sparsify)
   add_test(NAME regression_skips_${check} COMMAND ${REGRESS_SKIPS} ${check})
   set_tests_properties(regression_skips_${check} PROPERTIES LABELS regression TIMEOUT 600)
 endforeach()
 set_tests_properties(regression_skips_dry_walls PROPERTIES PROCESSORS 2)
+set_tests_properties(regression_skips_pc_sparsify PROPERTIES PROCESSORS 2)
 
 # --- stability suite, short version (issue 7; tests/regression/regress_stability.py) -----------
 set(REGRESS_STAB ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regress_stability.py

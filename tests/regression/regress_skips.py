@@ -10,6 +10,10 @@ Checks:
              rank; summary.json counts the dry wall particles of skip runs only.
   pipeline   summary.json `pipeline`: every stage timer that ran is a listed stage, the skipped
              ones carry their reason; a viscous run has the `viscosity` stage, an inviscid none.
+  pc_sparsify  the same coarse dam break with the AMG built from the full PPE matrix
+             (solver.pc_radius 0) and from the sparser one (the default 2.5 l0, also on 2
+             ranks): pressures, positions and probes agree within the PPE tolerance; the
+             default drops entries and needs no fallback, radius 0 drops none.
 """
 import csv
 import glob
@@ -121,6 +125,51 @@ def pipeline(args):
                 '%s: the reason for skipping viscosity' % label)
         R.check(('neighbors_start' in p['stages']) == viscous,
                 '%s: a neighbour list at r^n only for the viscous term' % label)
+
+
+def pc_sparsify(args):
+    import numpy as np
+    runs = [('full_np1', 1, 0.0), ('sparse_np1', 1, None), ('sparse_np2', 2, None)]
+    data = {}
+    for label, np_, radius in runs:
+        out = os.path.join(args.work, 'skips_pc_sparsify_' + label)
+        extra_sets = [] if radius is None else ['solver.pc_radius=%g' % radius]
+        R.run(args, args.exe, np=np_, out=out, extra=['run', R.case('dambreak')],
+              sets=SETS + extra_sets)
+        data[label] = (last_frame(out), probe_rows(out), R.summary(out))
+    ref, (head, ref_rows), s_full = data['full_np1']
+    R.check(s_full['ppe']['pc_entries_dropped'] == 0 and s_full['ppe']['pc_radius'] == 0,
+            'pc_radius 0: nothing dropped')
+    fluid = ref['kind'] == 0
+    for label, _, _ in runs[1:]:
+        frame, (h, rows), s = data[label]
+        p = s['ppe']
+        R.check(h == head and len(rows) == len(ref_rows), '%s: the same probe rows' % label)
+        same_ids = bool((frame['id'] == ref['id']).all())
+        R.check(same_ids, '%s: the same particles' % label)
+        if not same_ids:
+            continue
+        dp = float(np.abs(frame['pressure'][fluid] - ref['pressure'][fluid]).max()) / (RHO * G * H)
+        dx = float(np.abs(frame['position'][fluid] - ref['position'][fluid]).max()) / L0
+        a, b = np.array(rows), np.array(ref_rows)
+        scale = np.array([1.0] + [L0 if c in ('front', 'height') else RHO * G * H
+                                  for c in head[1:]])
+        dprobe = float((np.abs(a - b) / scale).max())
+        kept, dropped = p['pc_entries_kept'], p['pc_entries_dropped']
+        print('%s vs full_np1: fluid |dP| = %.2e rho g H, |dx| = %.2e l0, probes %.2e; '
+              'PPE iterations %.2f against %.2f; AMG matrix %d entries, %d dropped (%.0f %%); '
+              'fallbacks %d' % (label, dp, dx, dprobe, p['iterations_mean'],
+                                s_full['ppe']['iterations_mean'], kept, dropped,
+                                100.0 * dropped / max(kept + dropped, 1), p['pc_fallbacks']))
+        # CG solves the same matrix to rtol 1e-10 with either preconditioner, so the iterates
+        # differ within that tolerance only; a wrong operator (not the preconditioner) would
+        # move pressures by 1e-3 rho g H and more.
+        R.check(dp < 1e-6, '%s: fluid pressures agree to 1e-6 rho g H' % label)
+        R.check(dx < 1e-6, '%s: fluid positions agree to 1e-6 l0' % label)
+        R.check(dprobe < 1e-6, '%s: probes agree to 1e-6' % label)
+        R.check(p['pc_radius'] == 2.5 and dropped > 0.3 * (kept + dropped),
+                '%s: the default 2.5 l0 drops a third or more of the entries' % label)
+        R.check(p['pc_fallbacks'] == 0, '%s: no fallback to the full matrix' % label)
 
 
 if __name__ == '__main__':

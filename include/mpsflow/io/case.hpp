@@ -65,6 +65,9 @@ struct SolverConfig {
     /// Dummy-rows wall particles with no fluid within r_e,lap: no PPE row, P = 0 (skip), or
     /// the roles of the free-surface test (keep) (bc/wet_walls.hpp).
     bool keep_dry_wall_rows = true;
+    /// Build the AMG preconditioner from the PPE matrix without the pairs farther apart than
+    /// this (units of l0; ppe/pc_sparsify.hpp); 0, or r_e,lap or more = from the matrix itself.
+    Real pc_radius = 2.5;
 };
 
 struct GuardsConfig {

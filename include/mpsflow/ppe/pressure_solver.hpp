@@ -40,6 +40,7 @@
 // SolveResult. Requires PETSc to be initialised (PetscInitialize) for the solver's lifetime.
 #include <mpi.h>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mpsflow/core/types.hpp"
@@ -130,6 +131,20 @@ class PressureSolver {
     int pc_refresh() const;
     /// How many solves built the preconditioner (the others reused an earlier one).
     int pc_setups() const;
+    /// Build the preconditioner (the AMG hierarchy) from a sparser matrix than A: A without
+    /// its off-diagonal entries |a_ij| < drop_below, which are added to the diagonal so that
+    /// the row sums stay (pc_sparsify.hpp). CG still iterates on A to the same tolerance, so
+    /// the answer does not change; the set-up and each V-cycle get cheaper, the iterations may
+    /// grow. A solve that fails with the sparser preconditioner is repeated with A itself
+    /// (counted by pc_fallbacks). drop_below >= 0 (InternalError otherwise); 0 = A itself, the
+    /// default. The same value on every rank. Local, no communication.
+    void set_pc_drop(Real drop_below);
+    /// Solves that failed with the sparser preconditioner and were repeated with A (the same
+    /// on every rank).
+    std::int64_t pc_fallbacks() const;
+    /// Entries of the last preconditioning matrix and off-diagonal entries dropped from A for
+    /// it, all ranks (both 0 without set_pc_drop). Collective.
+    std::pair<double, double> pc_entries() const;
     /// Diagnostics of the last assembled matrix. Collective; InternalError if none.
     MatrixCheck check_matrix(Real symmetry_tolerance = 0) const;
 

@@ -7,6 +7,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "mpsflow/ppe/pc_sparsify.hpp"
 #include "mpsflow/ppe/ppe_rows.hpp"
 #include "mpsflow/ppe/pressure_solver.hpp"
 
@@ -73,6 +74,13 @@ struct PressureSolver::Impl {
     bool pc_refresh_from_options = false; ///< -ppe_pc_refresh given (wins over the setter)
     int solves_since_setup = 0;
     int pc_setups = 0;
+    /// The preconditioner's own matrix (set_pc_drop): A without its off-diagonal entries below
+    /// pc_drop_below, built from the current matrix before each PCSetUp; 0 = A itself.
+    Real pc_drop_below = 0;
+    Mat pc_matrix = nullptr;
+    SplitArrays pc_arrays;          ///< pc_matrix's blocks, used in place
+    PcSparsifyResult pc_sparsify;   ///< of the last pc_matrix, this rank
+    std::int64_t pc_fallbacks = 0;  ///< solves repeated with A itself (see solve())
 
     ~Impl();
     /// Configure the KSP: config defaults, then the options file, then the options database.
@@ -94,6 +102,11 @@ struct PressureSolver::Impl {
     /// The values of the current pattern into the matrix: from arrays[source] (copied unless
     /// they are the matrix's own), or from `rows` (the sorted path).
     PetscErrorCode fill_matrix(int source, bool from_rows);
+    /// pc_matrix from the current matrix (pc_sparsify.hpp), set as the KSP's Pmat.
+    PetscErrorCode build_pc_matrix();
+    /// The right-hand side and the initial guess into rhs and solution.
+    PetscErrorCode load_vectors(const std::vector<Real>& rhs_owned,
+                                const std::vector<Real>& pressure);
     PetscErrorCode solve(const std::vector<Real>& rhs_owned, std::vector<Real>& pressure,
                          SolveResult& result);
     PetscErrorCode describe(std::string& text) const;
