@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <string>
 
+#include "mpsflow/core/vector_growth.hpp"
 #include "mpsflow/ppe/ppe_rows.hpp"
 
 namespace mpsflow {
@@ -39,15 +40,24 @@ std::string sparsify_blocks(const PpePattern<Index>& a, const Real* diag_value,
                             PcSparsifyResult& result)
 {
     const auto n = static_cast<std::size_t>(a.n_rows);
-    const auto n_diag = static_cast<std::size_t>(a.diag_offset[n]);
-    const auto n_off = static_cast<std::size_t>(a.off_offset[n]);
-    p.diag_offset.resize(n + 1);
-    p.off_offset.resize(n + 1);
-    // Upper bounds (at least one entry each, so that data() is never null for PETSc).
-    p.diag_column.resize(n_diag > 0 ? n_diag : 1);
-    p.diag_value.resize(n_diag > 0 ? n_diag : 1);
-    p.off_column.resize(n_off > 0 ? n_off : 1);
-    p.off_value.resize(n_off > 0 ? n_off : 1);
+    // Counted first, so that P's arrays hold its own entries and no more (memory, issue 6).
+    std::size_t n_diag = 0, n_off = 0;
+    for (std::size_t r = 0; r < n; ++r) {
+        for (auto e = static_cast<std::size_t>(a.diag_offset[r]);
+             e < static_cast<std::size_t>(a.diag_offset[r + 1]); ++e)
+            n_diag += static_cast<std::size_t>(a.diag_column[e]) == r ||
+                      !(std::abs(diag_value[e]) < drop_below);
+        for (auto e = static_cast<std::size_t>(a.off_offset[r]);
+             e < static_cast<std::size_t>(a.off_offset[r + 1]); ++e)
+            n_off += !(std::abs(off_value[e]) < drop_below);
+    }
+    resize_for_overwrite(p.diag_offset, n + 1);
+    resize_for_overwrite(p.off_offset, n + 1);
+    // At least one entry each, so that data() is never null for PETSc.
+    resize_for_overwrite(p.diag_column, n_diag > 0 ? n_diag : 1);
+    resize_for_overwrite(p.diag_value, n_diag > 0 ? n_diag : 1);
+    resize_for_overwrite(p.off_column, n_off > 0 ? n_off : 1);
+    resize_for_overwrite(p.off_value, n_off > 0 ? n_off : 1);
     result = PcSparsifyResult{};
     Index d_out = 0, o_out = 0;
     p.diag_offset[0] = p.off_offset[0] = 0;
