@@ -90,7 +90,7 @@ PetscErrorCode PressureSolver::Impl::solve(const std::vector<Real>& rhs_owned,
     // an earlier matrix (a valid SPD preconditioner of the new one as long as the sizes agree;
     // after a size change the PC was reset and is rebuilt whatever the flag says).
     const bool rebuild = pc_must_rebuild || solves_since_setup >= pc_refresh;
-    const bool sparser = rebuild && pc_drop_below > 0;
+    const bool sparser = rebuild && pc_drop_below > 0 && pc_drop_applies;
     PetscCall(KSPSetReusePreconditioner(ksp, rebuild ? PETSC_FALSE : PETSC_TRUE));
     const double t0 = MPI_Wtime();
     if (sparser) PetscCall(build_pc_matrix());

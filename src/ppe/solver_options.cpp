@@ -159,6 +159,16 @@ PetscErrorCode PressureSolver::Impl::create_ksp(const SolverConfig& config)
     PetscCall(code);
     PetscInt refresh = 0;
     PetscBool set = PETSC_FALSE;
+    // The sparser preconditioning matrix (set_pc_drop) is for BoomerAMG under a Krylov method
+    // only: with another PC (a direct factorisation, say) the user asked for that PC of A, and
+    // under preonly P's solution would be returned as A's.
+    PetscBool hypre = PETSC_FALSE, preonly = PETSC_FALSE;
+    const char* hypre_type = nullptr;
+    PetscCall(KSPGetPC(ksp, &pc));
+    PetscCall(PetscObjectTypeCompare(reinterpret_cast<PetscObject>(pc), PCHYPRE, &hypre));
+    if (hypre) PetscCall(PCHYPREGetType(pc, &hypre_type));
+    PetscCall(PetscObjectTypeCompare(reinterpret_cast<PetscObject>(ksp), KSPPREONLY, &preonly));
+    pc_drop_applies = hypre && hypre_type && std::string(hypre_type) == "boomeramg" && !preonly;
     PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-ppe_pc_refresh", &refresh, &set));
     if (set) { // validated by the constructor
         pc_refresh = static_cast<int>(refresh);

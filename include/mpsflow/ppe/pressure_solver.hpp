@@ -137,7 +137,8 @@ class PressureSolver {
     /// the answer does not change; the set-up and each V-cycle get cheaper, the iterations may
     /// grow. A solve that fails with the sparser preconditioner is repeated with A itself
     /// (counted by pc_fallbacks). drop_below >= 0 (InternalError otherwise); 0 = A itself, the
-    /// default. The same value on every rank. Local, no communication.
+    /// default. Used only when the PC is BoomerAMG and the KSP is not preonly (another PC, or
+    /// preonly, gets A itself). The same value on every rank. Local, no communication.
     void set_pc_drop(Real drop_below);
     /// Solves that failed with the sparser preconditioner and were repeated with A (the same
     /// on every rank).

@@ -77,6 +77,7 @@ struct PressureSolver::Impl {
     /// The preconditioner's own matrix (set_pc_drop): A without its off-diagonal entries below
     /// pc_drop_below, built from the current matrix before each PCSetUp; 0 = A itself.
     Real pc_drop_below = 0;
+    bool pc_drop_applies = false;   ///< the PC is BoomerAMG under a Krylov method (create_ksp)
     Mat pc_matrix = nullptr;
     SplitArrays pc_arrays;          ///< pc_matrix's blocks, used in place
     PcSparsifyResult pc_sparsify;   ///< of the last pc_matrix, this rank

@@ -122,3 +122,20 @@ TEST(PcSparsifySolve, KeptHierarchyOfTheSparserMatrixIsReused)
     EXPECT_EQ(solver.pc_setups(), 1);
     EXPECT_EQ(solver.pc_fallbacks(), 0);
 }
+
+TEST(PcSparsifySolve, OtherPreconditionersGetTheFullMatrix)
+{
+    // A PC other than BoomerAMG (here Jacobi) is the user's choice for A itself: nothing is
+    // dropped, whatever set_pc_drop says.
+    const LatticeProblem p(MPI_COMM_WORLD, wide_kernel());
+    SolverConfig config;
+    config.pc_type = "jacobi";
+    PressureSolver solver(MPI_COMM_WORLD, config);
+    solver.set_pc_drop(p.spec().coefficient * test::kernel(2.5, p.spec().radius));
+    SolveResult result;
+    const std::vector<Real> pressure = solve(solver, p, result);
+    EXPECT_TRUE(result.converged) << result.reason_name;
+    EXPECT_LT(relative_error(p, pressure), 1e-6);
+    EXPECT_EQ(solver.pc_entries().second, 0.0);
+    EXPECT_EQ(solver.pc_fallbacks(), 0);
+}
