@@ -94,6 +94,22 @@ RowRange row_range(MPI_Comm comm, std::int64_t n_rows_local)
 
 } // namespace
 
+PetscErrorCode create_split_matrix(MPI_Comm comm, PetscInt n, PetscInt n_global, SplitArrays& a,
+                                   const char* prefix, Mat* out)
+{
+    PetscFunctionBeginUser;
+    PetscCall(MatCreateMPIAIJWithSplitArrays(comm, n, n, n_global, n_global, a.diag_offset.data(),
+                                             a.diag_column.data(), a.diag_value.data(),
+                                             a.off_offset.data(), a.off_column.data(),
+                                             a.off_value.data(), out));
+    PetscCall(MatSetOptionsPrefix(*out, prefix));
+    PetscCall(MatSetOption(*out, MAT_NO_OFF_PROC_ENTRIES, PETSC_TRUE));
+    PetscCall(MatSetOption(*out, MAT_SYMMETRIC, PETSC_TRUE));
+    PetscCall(MatSetOption(*out, MAT_SYMMETRY_ETERNAL, PETSC_TRUE));
+    PetscCall(MatSetOption(*out, MAT_SPD, PETSC_TRUE));
+    PetscFunctionReturn(0);
+}
+
 int PressureSolver::Impl::next_target() const
 {
     return matrix && pc_refresh > 1 ? 1 - active_arrays : active_arrays;
@@ -133,18 +149,9 @@ PetscErrorCode PressureSolver::Impl::create_matrix(int target, bool arrays_writt
     }
     SplitArrays& a = arrays[target];
     if (!arrays_written) split_rows(rows, a);
-    // The matrix uses the arrays in place (no copy); MatAssemblyEnd turns the off-diagonal
-    // columns into local ones, in place.
-    PetscCall(MatCreateMPIAIJWithSplitArrays(comm, n, n, n_global, n_global, a.diag_offset.data(),
-                                             a.diag_column.data(), a.diag_value.data(),
-                                             a.off_offset.data(), a.off_column.data(),
-                                             a.off_value.data(), &next));
-    PetscCall(MatSetOptionsPrefix(next, "ppe_"));
-    PetscCall(MatSetOption(next, MAT_NO_OFF_PROC_ENTRIES, PETSC_TRUE));
-    // Symmetric by construction (w_ij = w_ji); SPD by the caller's pinning contract.
-    PetscCall(MatSetOption(next, MAT_SYMMETRIC, PETSC_TRUE));
-    PetscCall(MatSetOption(next, MAT_SYMMETRY_ETERNAL, PETSC_TRUE));
-    PetscCall(MatSetOption(next, MAT_SPD, PETSC_TRUE));
+    // The matrix uses the arrays in place (no copy). Symmetric by construction (w_ij = w_ji);
+    // SPD by the caller's pinning contract.
+    PetscCall(create_split_matrix(comm, n, n_global, a, "ppe_", &next));
     if (!solution) PetscCall(MatCreateVecs(next, &solution, &rhs));
     PetscCall(KSPSetOperators(ksp, next, next)); // releases the KSP's hold on the old matrix
     PetscCall(MatDestroy(&matrix));              // ... so the old arrays are free now

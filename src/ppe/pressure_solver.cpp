@@ -166,16 +166,7 @@ PetscErrorCode PressureSolver::Impl::build_pc_matrix()
     const auto n_global = static_cast<PetscInt>(pattern.n_global);
     PetscCall(restore_pattern(pattern));
     if (!error.empty()) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_PLIB, "%s", error.c_str());
-    SplitArrays& p = pc_arrays;
-    PetscCall(MatCreateMPIAIJWithSplitArrays(comm, n, n, n_global, n_global, p.diag_offset.data(),
-                                             p.diag_column.data(), p.diag_value.data(),
-                                             p.off_offset.data(), p.off_column.data(),
-                                             p.off_value.data(), &pc_matrix));
-    PetscCall(MatSetOptionsPrefix(pc_matrix, "ppe_pc_"));
-    PetscCall(MatSetOption(pc_matrix, MAT_NO_OFF_PROC_ENTRIES, PETSC_TRUE));
-    PetscCall(MatSetOption(pc_matrix, MAT_SYMMETRIC, PETSC_TRUE));
-    PetscCall(MatSetOption(pc_matrix, MAT_SYMMETRY_ETERNAL, PETSC_TRUE));
-    PetscCall(MatSetOption(pc_matrix, MAT_SPD, PETSC_TRUE));
+    PetscCall(create_split_matrix(comm, n, n_global, pc_arrays, "ppe_pc_", &pc_matrix));
     PetscCall(KSPSetOperators(ksp, matrix, pc_matrix));
     PetscFunctionReturn(0);
 }

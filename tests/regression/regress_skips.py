@@ -44,8 +44,18 @@ def probe_rows(out):
     return rows[0], [[float(x) for x in r] for r in rows[1:]]
 
 
-def dry_walls(args):
+def differences(frame, rows, ref, ref_rows, head, fluid):
+    """Largest fluid pressure (in rho g H), position (in l0) and probe differences (probes in
+    l0 or rho g H) of a run against the reference run."""
     import numpy as np
+    dp = float(np.abs(frame['pressure'][fluid] - ref['pressure'][fluid]).max()) / (RHO * G * H)
+    dx = float(np.abs(frame['position'][fluid] - ref['position'][fluid]).max()) / L0
+    a, b = np.array(rows), np.array(ref_rows)
+    scale = np.array([1.0] + [L0 if c in ('front', 'height') else RHO * G * H for c in head[1:]])
+    return dp, dx, float((np.abs(a - b) / scale).max())
+
+
+def dry_walls(args):
     runs = [('keep_np1', 1, 'keep', 1), ('skip_np1', 1, 'skip', 1),
             ('keep_np1_r5', 1, 'keep', 5), ('skip_np1_r5', 1, 'skip', 5),
             ('skip_np2', 2, 'skip', 1)]
@@ -65,12 +75,7 @@ def dry_walls(args):
         R.check(same_ids, '%s: the same particles' % label)
         if not same_ids:
             continue
-        dp = float(np.abs(frame['pressure'][fluid] - ref['pressure'][fluid]).max()) / (RHO * G * H)
-        dx = float(np.abs(frame['position'][fluid] - ref['position'][fluid]).max()) / L0
-        a, b = np.array(rows), np.array(ref_rows)
-        scale = np.array([1.0] + [L0 if c in ('front', 'height') else RHO * G * H
-                                  for c in head[1:]])
-        dprobe = float((np.abs(a - b) / scale).max())
+        dp, dx, dprobe = differences(frame, rows, ref, ref_rows, head, fluid)
         print('%s vs keep_np1: fluid |dP| = %.2e rho g H, |dx| = %.2e l0, probes %.2e; '
               'dry walls per solve %.1f, unknowns dropped %d, AMG set-ups %s of %d solves'
               % (label, dp, dx, dprobe, s['ppe']['dry_walls_mean'],
@@ -128,7 +133,6 @@ def pipeline(args):
 
 
 def pc_sparsify(args):
-    import numpy as np
     runs = [('full_np1', 1, 0.0), ('sparse_np1', 1, None), ('sparse_np2', 2, None)]
     data = {}
     for label, np_, radius in runs:
@@ -149,12 +153,7 @@ def pc_sparsify(args):
         R.check(same_ids, '%s: the same particles' % label)
         if not same_ids:
             continue
-        dp = float(np.abs(frame['pressure'][fluid] - ref['pressure'][fluid]).max()) / (RHO * G * H)
-        dx = float(np.abs(frame['position'][fluid] - ref['position'][fluid]).max()) / L0
-        a, b = np.array(rows), np.array(ref_rows)
-        scale = np.array([1.0] + [L0 if c in ('front', 'height') else RHO * G * H
-                                  for c in head[1:]])
-        dprobe = float((np.abs(a - b) / scale).max())
+        dp, dx, dprobe = differences(frame, rows, ref, ref_rows, head, fluid)
         kept, dropped = p['pc_entries_kept'], p['pc_entries_dropped']
         print('%s vs full_np1: fluid |dP| = %.2e rho g H, |dx| = %.2e l0, probes %.2e; '
               'PPE iterations %.2f against %.2f; AMG matrix %d entries, %d dropped (%.0f %%); '

@@ -48,6 +48,11 @@ class LogEventScope {
 using SplitArrays = PpeBlocks<PetscInt>;
 static_assert(std::is_same_v<PetscScalar, Real>, "the PPE blocks hold PetscScalar values");
 
+/// An MPIAIJ on `a` in place (MatCreateMPIAIJWithSplitArrays; its assembly compacts the
+/// off-diagonal columns in place), flagged symmetric, SPD and without off-process entries.
+PetscErrorCode create_split_matrix(MPI_Comm comm, PetscInt n, PetscInt n_global, SplitArrays& a,
+                                   const char* prefix, Mat* out);
+
 struct PressureSolver::Impl {
     MPI_Comm comm = MPI_COMM_NULL;
     KSP ksp = nullptr;
