@@ -10,7 +10,11 @@ summary.json, and PPE iterations.
 Same case and step as scripts/bench/bench_scaling.py (dam break at rest, dt_max = 0.2 l0 /
 sqrt(2 g H), rtol 1e-8). Each configuration runs twice, with 2 and 2 + --steps steps; the
 difference divided by --steps is what one step costs, set-up excluded. Counts are deterministic
-(no timing in them), so one run each is enough; they are the same on a loaded machine.
+(no timing in them), so one run each is enough; they are the same on a loaded machine. The
+interposer also times the blocking calls and the waits: `mpi_share_max` is the largest rank's
+time inside MPI per step over the step's stage time (rank 0's summary.json stages) -- an
+upper bound on what communication costs, since it includes waiting for the slower rank; that
+one does depend on the load.
 Variants: cg = the default (KSP cg, preconditioned norm); pipecg = -ppe_ksp_type pipecg;
 single = -ppe_ksp_cg_single_reduction. All at the same rtol 1e-8; pipecg tests the
 unpreconditioned residual norm (PETSc's default for it), cg and single the preconditioned one,
@@ -34,6 +38,7 @@ CASE = os.path.join(ROOT, 'cases', 'dambreak', 'dambreak.yaml')
 G, H = 9.81, 0.292
 VARIANTS = {'cg': [], 'pipecg': ['-ppe_ksp_type', 'pipecg'],
             'single': ['-ppe_ksp_cg_single_reduction']}
+EXTRA_SETS = []   # --set KEY=VALUE, for every run
 COLLECTIVE = ['Allreduce', 'Iallreduce', 'Reduce', 'Bcast', 'Allgather', 'Allgatherv',
               'Alltoall', 'Alltoallv', 'Scan', 'Exscan', 'Barrier', 'Gather']
 
@@ -56,7 +61,7 @@ def run(exe, lib, np, l0, steps, variant, out):
            '--set', 'spacing=%g' % l0, '--set', 'time.courant=0.2',
            '--set', 'time.dt_max=%.17g' % dt, '--set', 'time.end=%.17g' % (steps * dt),
            '--set', 'solver.rtol=1e-8', '--set', 'output.interval=0',
-           '--set', 'output.fields=[position]'] + VARIANTS[variant]
+           '--set', 'output.fields=[position]'] + EXTRA_SETS + VARIANTS[variant]
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=dict(os.environ, OMP_NUM_THREADS='1'))
     with open(os.path.join(out, 'summary.json')) as f:
         s = json.load(f)
@@ -64,7 +69,8 @@ def run(exe, lib, np, l0, steps, variant, out):
     ranks = []
     for r in range(np):
         with open('%s.%d' % (cnt, r)) as f:
-            ranks.append({k: int(v) for k, v in (line.split() for line in f)})
+            ranks.append({k: float(v) if k.startswith('seconds_') else int(v)
+                          for k, v in (line.split() for line in f)})
     return s, ranks
 
 
@@ -77,7 +83,10 @@ def main():
     ap.add_argument('--variants', nargs='+', default=['cg', 'pipecg', 'single'])
     ap.add_argument('--out', default='/tmp/mpsflow_bench_comm')
     ap.add_argument('--csv', default=None)
+    ap.add_argument('--set', action='append', default=[], metavar='KEY=VALUE',
+                    help='case override for every run (repeatable)')
     args = ap.parse_args()
+    EXTRA_SETS[:] = [x for kv in args.set for x in ('--set', kv)]
     lib = build_shim()
     rows = []
     for l0 in args.spacings:
@@ -93,6 +102,8 @@ def main():
                 coll = [sum(p[k] for k in COLLECTIVE) for p in per]
                 p2p = [p['Isend'] + p['Send'] for p in per]
                 d = sb['decomposition']
+                mpi_s = [sum(x for k, x in p.items() if k.startswith('seconds_')) for p in per]
+                step_s = (sum(sb['stages'].values()) - sum(sa['stages'].values())) / n
                 row = {
                     'l0': l0, 'ranks': np, 'variant': v, 'fluid': sb['particles']['fluid_initial'],
                     'steps': n, 'ppe_iterations_per_step': round(it, 2),
@@ -106,6 +117,9 @@ def main():
                     'owned_mean': d['owned']['mean'], 'ghosts_mean': d['ghosts']['mean'],
                     'ghost_fraction': round(d['ghosts']['mean'] / d['owned']['mean'], 4),
                     'imbalance_now': round(d['imbalance']['now'], 4),
+                    'step_s': round(step_s, 4),
+                    'mpi_s_per_step_max': round(max(mpi_s), 4),
+                    'mpi_share_max': round(max(mpi_s) / step_s, 4) if step_s > 0 else 0,
                     'commit': sb['provenance']['commit'],
                 }
                 row['send_bytes_per_ghost_per_step'] = round(
