@@ -44,10 +44,18 @@ def probe_rows(out):
     return rows[0], [[float(x) for x in r] for r in rows[1:]]
 
 
-def differences(frame, rows, ref, ref_rows, head, fluid):
+def differences(label, frame, probes, ref, ref_probes, fluid):
     """Largest fluid pressure (in rho g H), position (in l0) and probe differences (probes in
-    l0 or rho g H) of a run against the reference run."""
+    l0 or rho g H) of a run against the reference run, after checking that both have the same
+    probe rows and particles (None if not)."""
     import numpy as np
+    (h, rows), (head, ref_rows) = probes, ref_probes
+    same_rows = h == head and len(rows) == len(ref_rows)
+    R.check(same_rows, '%s: the same probe rows' % label)
+    same_ids = frame['id'].shape == ref['id'].shape and bool((frame['id'] == ref['id']).all())
+    R.check(same_ids, '%s: the same particles' % label)
+    if not (same_rows and same_ids):
+        return None
     dp = float(np.abs(frame['pressure'][fluid] - ref['pressure'][fluid]).max()) / (RHO * G * H)
     dx = float(np.abs(frame['position'][fluid] - ref['position'][fluid]).max()) / L0
     a, b = np.array(rows), np.array(ref_rows)
@@ -66,16 +74,14 @@ def dry_walls(args):
               extra=['run', R.case('dambreak'), '-ppe_pc_refresh', str(refresh)],
               sets=SETS + ['solver.dry_wall_rows=' + mode])
         data[label] = (last_frame(out), probe_rows(out), R.summary(out))
-    ref, (head, ref_rows), _ = data['keep_np1']
+    ref, ref_probes, _ = data['keep_np1']
     fluid = ref['kind'] == 0
     for label, _, mode, refresh in runs[1:]:
-        frame, (h, rows), s = data[label]
-        R.check(h == head and len(rows) == len(ref_rows), '%s: the same probe rows' % label)
-        same_ids = bool((frame['id'] == ref['id']).all())
-        R.check(same_ids, '%s: the same particles' % label)
-        if not same_ids:
+        frame, probes, s = data[label]
+        found = differences(label, frame, probes, ref, ref_probes, fluid)
+        if found is None:
             continue
-        dp, dx, dprobe = differences(frame, rows, ref, ref_rows, head, fluid)
+        dp, dx, dprobe = found
         print('%s vs keep_np1: fluid |dP| = %.2e rho g H, |dx| = %.2e l0, probes %.2e; '
               'dry walls per solve %.1f, unknowns dropped %d, AMG set-ups %s of %d solves'
               % (label, dp, dx, dprobe, s['ppe']['dry_walls_mean'],
@@ -141,19 +147,17 @@ def pc_sparsify(args):
         R.run(args, args.exe, np=np_, out=out, extra=['run', R.case('dambreak')],
               sets=SETS + extra_sets)
         data[label] = (last_frame(out), probe_rows(out), R.summary(out))
-    ref, (head, ref_rows), s_full = data['full_np1']
+    ref, ref_probes, s_full = data['full_np1']
     R.check(s_full['ppe']['pc_entries_dropped'] == 0 and s_full['ppe']['pc_radius'] == 0,
             'pc_radius 0: nothing dropped')
     fluid = ref['kind'] == 0
     for label, _, _ in runs[1:]:
-        frame, (h, rows), s = data[label]
+        frame, probes, s = data[label]
         p = s['ppe']
-        R.check(h == head and len(rows) == len(ref_rows), '%s: the same probe rows' % label)
-        same_ids = bool((frame['id'] == ref['id']).all())
-        R.check(same_ids, '%s: the same particles' % label)
-        if not same_ids:
+        found = differences(label, frame, probes, ref, ref_probes, fluid)
+        if found is None:
             continue
-        dp, dx, dprobe = differences(frame, rows, ref, ref_rows, head, fluid)
+        dp, dx, dprobe = found
         kept, dropped = p['pc_entries_kept'], p['pc_entries_dropped']
         print('%s vs full_np1: fluid |dP| = %.2e rho g H, |dx| = %.2e l0, probes %.2e; '
               'PPE iterations %.2f against %.2f; AMG matrix %d entries, %d dropped (%.0f %%); '

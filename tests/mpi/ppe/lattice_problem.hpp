@@ -35,6 +35,14 @@ struct LatticeSpec {
     std::vector<int> column_begin; ///< per rank + 1; empty = even split
 };
 
+/// The largest v over the ranks of MPI_COMM_WORLD.
+inline Real global_max(Real v)
+{
+    Real out = 0;
+    MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    return out;
+}
+
 /// Standard MPS kernel r_e / r - 1 (zero beyond r_e).
 inline Real kernel(Real r, Real r_e) { return r < r_e ? r_e / r - 1.0 : 0.0; }
 

@@ -14,16 +14,10 @@
 
 using namespace mpsflow;
 using test::LatticeProblem;
+using test::global_max;
 using test::LatticeSpec;
 
 namespace {
-
-Real global_max(Real v)
-{
-    Real out = 0;
-    MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-    return out;
-}
 
 /// Assemble and solve from a zero initial guess; returns max |P - P*| / max |P*| (global).
 Real solve_relative_error(PressureSolver& solver, const LatticeProblem& p, SolveResult& result)

@@ -13,16 +13,10 @@
 
 using namespace mpsflow;
 using test::LatticeProblem;
+using test::global_max;
 using test::LatticeSpec;
 
 namespace {
-
-Real global_max(Real v)
-{
-    Real out = 0;
-    MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-    return out;
-}
 
 LatticeSpec wide_kernel()
 {

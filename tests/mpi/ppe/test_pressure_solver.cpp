@@ -13,6 +13,7 @@
 
 using namespace mpsflow;
 using test::LatticeProblem;
+using test::global_max;
 using test::LatticeSpec;
 
 namespace {
@@ -22,13 +23,6 @@ int world_rank_()
     int r = 0;
     MPI_Comm_rank(MPI_COMM_WORLD, &r);
     return r;
-}
-
-Real global_max(Real v)
-{
-    Real out = 0;
-    MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-    return out;
 }
 
 /// Assemble and solve from a zero initial guess; returns max |P - P*| / max |P*| (global).
