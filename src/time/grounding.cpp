@@ -42,12 +42,13 @@ std::vector<LocalIndex> find_pins(const NeighborList& list, const Halo& halo, Lo
     const auto n = static_cast<std::size_t>(n_local);
     UnionFind groups(n);
     std::vector<std::uint8_t> grounded_root(n, 0);
+    // The list is symmetric among owned particles: each owned pair is joined once, from the
+    // row of its lower index.
     for (LocalIndex i = 0; i < n_local; ++i) {
         if (!active[i]) continue;
         for (auto k = list.offset[i]; k < list.offset[i + 1]; ++k) {
-            if (list.w_lap[k] <= 0) continue;
             const LocalIndex j = list.index[k];
-            if (j < n_local && active[j]) groups.join(i, j);
+            if (j > i && j < n_local && active[j] && list.w_lap[k] > 0) groups.join(i, j);
         }
     }
     for (LocalIndex i = 0; i < n_local; ++i) {
