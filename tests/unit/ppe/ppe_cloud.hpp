@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mpsflow/neighbor/neighbor_list.hpp"
+#include "mpsflow/ppe/ppe_rows.hpp"
 #include "mpsflow/ppe/pressure_solver.hpp"
 
 namespace mpsflow::test {
@@ -86,5 +87,23 @@ struct Slab {
         cloud.weigh();
     }
 };
+
+/// The pattern of blocks `b` of `rows`, as a reference for build_ppe_blocks or the input of
+/// sparsify_blocks; off_global null: the off-diagonal columns are global.
+template <class Index>
+PpePattern<Index> pattern_of(const PpeRows& rows, const PpeBlocks<Index>& b,
+                             const Index* off_global)
+{
+    PpePattern<Index> p;
+    p.first_row = rows.first_row;
+    p.n_rows = rows.n_rows;
+    p.n_global = rows.n_global;
+    p.diag_offset = b.diag_offset.data();
+    p.diag_column = b.diag_column.data();
+    p.off_offset = b.off_offset.data();
+    p.off_column = b.off_column.data();
+    p.off_global = off_global;
+    return p;
+}
 
 } // namespace mpsflow::test

@@ -40,18 +40,13 @@ struct Built {
                                  slab.n_global, kC, {}, reference),
                   "");
     }
-    PpePattern<Index> pattern(const Index* off_global = nullptr) const
+    /// sparsify_blocks on these blocks (off-diagonal columns local into off_global if given).
+    std::string sparsify(Real drop_below, PpeBlocks<Index>& p, PcSparsifyResult& result,
+                         const Index* off_global = nullptr) const
     {
-        PpePattern<Index> p;
-        p.first_row = meta.first_row;
-        p.n_rows = meta.n_rows;
-        p.n_global = meta.n_global;
-        p.diag_offset = blocks.diag_offset.data();
-        p.diag_column = blocks.diag_column.data();
-        p.off_offset = blocks.off_offset.data();
-        p.off_column = blocks.off_column.data();
-        p.off_global = off_global;
-        return p;
+        return sparsify_blocks<Index>(pattern_of(meta, blocks, off_global),
+                                      blocks.diag_value.data(), blocks.off_value.data(),
+                                      drop_below, p, result);
     }
 };
 
@@ -80,8 +75,7 @@ TEST(PcSparsify, KeepsStrongEntriesAndMovesWeakOnesOntoTheDiagonal)
     const Real drop = drop_beyond(1.6);
     PpeBlocks<Index> p;
     PcSparsifyResult result;
-    ASSERT_EQ(sparsify_blocks<Index>(b.pattern(), b.blocks.diag_value.data(),
-                                     b.blocks.off_value.data(), drop, p, result),
+    ASSERT_EQ(b.sparsify(drop, p, result),
               "");
     std::int64_t kept = 0, dropped = 0;
     const PpeRows& a = b.reference;
@@ -122,8 +116,7 @@ TEST(PcSparsify, KeepsRowSums)
     const Built b(slab);
     PpeBlocks<Index> p;
     PcSparsifyResult result;
-    ASSERT_EQ(sparsify_blocks<Index>(b.pattern(), b.blocks.diag_value.data(),
-                                     b.blocks.off_value.data(), drop_beyond(2.2), p, result),
+    ASSERT_EQ(b.sparsify(drop_beyond(2.2), p, result),
               "");
     const PpeRows& a = b.reference;
     for (std::size_t r = 0; r < static_cast<std::size_t>(a.n_rows); ++r) {
@@ -144,8 +137,7 @@ TEST(PcSparsify, CompactedOffDiagonalColumnsGiveGlobalColumns)
     Built b(slab);
     PpeBlocks<Index> plain, compacted;
     PcSparsifyResult r1, r2;
-    ASSERT_EQ(sparsify_blocks<Index>(b.pattern(), b.blocks.diag_value.data(),
-                                     b.blocks.off_value.data(), drop_beyond(1.9), plain, r1),
+    ASSERT_EQ(b.sparsify(drop_beyond(1.9), plain, r1),
               "");
     // What PETSc's MatAssemblyEnd does: local indices into the sorted distinct columns.
     const auto n_off = static_cast<std::size_t>(b.blocks.off_offset[b.meta.n_rows]);
@@ -158,8 +150,7 @@ TEST(PcSparsify, CompactedOffDiagonalColumnsGiveGlobalColumns)
         b.blocks.off_column[e] = static_cast<Index>(
             std::lower_bound(colmap.begin(), colmap.end(), b.blocks.off_column[e]) -
             colmap.begin());
-    ASSERT_EQ(sparsify_blocks<Index>(b.pattern(colmap.data()), b.blocks.diag_value.data(),
-                                     b.blocks.off_value.data(), drop_beyond(1.9), compacted, r2),
+    ASSERT_EQ(b.sparsify(drop_beyond(1.9), compacted, r2, colmap.data()),
               "");
     const auto n = static_cast<std::size_t>(b.meta.n_rows);
     ASSERT_EQ(plain.off_offset[n], compacted.off_offset[n]);
@@ -188,14 +179,9 @@ TEST(PcSparsify, OneRankMatrixStaysSymmetricPositiveDefinite)
                                       cloud.n_unknowns, kC, {}, PpeLayout::unknowns, nullptr,
                                       meta, scratch, blocks, built),
               "");
-    PpePattern<Index> pattern;
-    pattern.n_rows = pattern.n_global = meta.n_rows;
-    pattern.diag_offset = blocks.diag_offset.data();
-    pattern.diag_column = blocks.diag_column.data();
-    pattern.off_offset = blocks.off_offset.data();
-    pattern.off_column = blocks.off_column.data();
     PcSparsifyResult result;
-    ASSERT_EQ(sparsify_blocks<Index>(pattern, blocks.diag_value.data(), blocks.off_value.data(),
+    ASSERT_EQ(sparsify_blocks<Index>(pattern_of<Index>(meta, blocks, nullptr),
+                                     blocks.diag_value.data(), blocks.off_value.data(),
                                      drop_beyond(1.5), p, result),
               "");
     EXPECT_GT(result.dropped, 0);
@@ -227,8 +213,7 @@ TEST(PcSparsify, ZeroThresholdCopiesTheMatrix)
     const Built b(slab);
     PpeBlocks<Index> p;
     PcSparsifyResult result;
-    ASSERT_EQ(sparsify_blocks<Index>(b.pattern(), b.blocks.diag_value.data(),
-                                     b.blocks.off_value.data(), 0.0, p, result),
+    ASSERT_EQ(b.sparsify(0.0, p, result),
               "");
     const auto n = static_cast<std::size_t>(b.meta.n_rows);
     EXPECT_EQ(result.dropped, 0);

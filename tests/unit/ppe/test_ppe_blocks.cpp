@@ -30,22 +30,6 @@ std::vector<Index> compact_off_columns(PpeBlocks<Index>& b, std::size_t n_off)
     return colmap;
 }
 
-template <class Index>
-PpePattern<Index> pattern_of(const PpeRows& rows, const PpeBlocks<Index>& b,
-                             const std::vector<Index>& colmap)
-{
-    PpePattern<Index> p;
-    p.first_row = rows.first_row;
-    p.n_rows = rows.n_rows;
-    p.n_global = rows.n_global;
-    p.diag_offset = b.diag_offset.data();
-    p.diag_column = b.diag_column.data();
-    p.off_offset = b.off_offset.data();
-    p.off_column = b.off_column.data();
-    p.off_global = colmap.data();
-    return p;
-}
-
 /// build_ppe_blocks on a slab (unknowns layout, no diag_extra) with coefficient c.
 template <class Index>
 std::string build(const Slab& slab, Real c, const PpePattern<Index>* ref, PpeRows& meta,
@@ -134,7 +118,7 @@ void aliased_reference_same_pattern()
     const std::vector<Index> colmap = compact_off_columns(blocks, n_off);
     const std::vector<Index> compacted(blocks.off_column.begin(), blocks.off_column.end());
     const Real* diag_before = blocks.diag_value.data();
-    const PpePattern<Index> ref = pattern_of(meta, blocks, colmap);
+    const PpePattern<Index> ref = pattern_of(meta, blocks, colmap.data());
     ASSERT_EQ(build<Index>(slab, 2 * kC, &ref, meta, scratch, blocks, result), "");
     EXPECT_TRUE(result.in_blocks);
     EXPECT_TRUE(result.same_pattern);
@@ -173,7 +157,7 @@ void aliased_reference_new_pattern(bool other_positions)
     ASSERT_EQ(build<Index>(slab, kC, nullptr, meta, scratch, blocks, result), "");
     const std::vector<Index> colmap =
         compact_off_columns(blocks, static_cast<std::size_t>(blocks.off_offset.back()));
-    const PpePattern<Index> ref = pattern_of(meta, blocks, colmap);
+    const PpePattern<Index> ref = pattern_of(meta, blocks, colmap.data());
     ASSERT_EQ(build<Index>(changed, kC, &ref, meta, scratch, blocks, result), "");
     EXPECT_TRUE(result.in_blocks);
     EXPECT_FALSE(result.same_pattern);
@@ -201,7 +185,7 @@ TEST(PpeBlocks, CopiedReferenceIsComparedToo)
     ASSERT_EQ(build<std::int32_t>(slab, kC, nullptr, meta, scratch, first, result), "");
     const std::vector<std::int32_t> colmap =
         compact_off_columns(first, static_cast<std::size_t>(first.off_offset.back()));
-    const PpePattern<std::int32_t> ref = pattern_of(meta, first, colmap);
+    const PpePattern<std::int32_t> ref = pattern_of(meta, first, colmap.data());
     ASSERT_EQ(build<std::int32_t>(slab, kC, &ref, meta, scratch, second, result), "");
     EXPECT_TRUE(result.same_pattern);
     PpeRows rows;
