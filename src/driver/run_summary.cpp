@@ -41,7 +41,9 @@ nlohmann::json make_summary(const Simulation& sim, const RunTotals& tot, const P
     j["ppe"]["solver"] = sim.solver().describe();
     j["ppe"]["pc_refresh"] = sim.solver().pc_refresh();
     j["ppe"]["pc_setups"] = sim.solver().pc_setups();
-    j["ppe"]["pc_radius"] = sim.config().solver.pc_radius;
+    // The radius in effect: 0 where the AMG gets the full matrix (solver.pc_radius 0 or at or
+    // beyond r_e,lap, another PC than BoomerAMG, or preonly).
+    j["ppe"]["pc_radius"] = sim.solver().pc_drop_active() ? sim.config().solver.pc_radius : 0.0;
     const auto [pc_kept, pc_dropped] = sim.solver().pc_entries();   // collective
     j["ppe"]["pc_entries_kept"] = pc_kept;
     j["ppe"]["pc_entries_dropped"] = pc_dropped;

@@ -90,7 +90,7 @@ PetscErrorCode PressureSolver::Impl::solve(const std::vector<Real>& rhs_owned,
     // an earlier matrix (a valid SPD preconditioner of the new one as long as the sizes agree;
     // after a size change the PC was reset and is rebuilt whatever the flag says).
     const bool rebuild = pc_must_rebuild || solves_since_setup >= pc_refresh;
-    const bool sparser = rebuild && pc_drop_below > 0 && pc_drop_applies;
+    const bool sparser = rebuild && pc_drop_below > 0 && pc_drop_applies; // pc_drop_active()
     PetscCall(KSPSetReusePreconditioner(ksp, rebuild ? PETSC_FALSE : PETSC_TRUE));
     const double t0 = MPI_Wtime();
     if (sparser) PetscCall(build_pc_matrix());
@@ -302,6 +302,11 @@ void PressureSolver::set_pc_drop(Real drop_below)
 {
     require(drop_below >= 0, "PressureSolver::set_pc_drop: drop_below must be >= 0");
     impl_->pc_drop_below = drop_below;
+}
+
+bool PressureSolver::pc_drop_active() const
+{
+    return impl_->pc_drop_below > 0 && impl_->pc_drop_applies;
 }
 
 std::int64_t PressureSolver::pc_fallbacks() const { return impl_->pc_fallbacks; }

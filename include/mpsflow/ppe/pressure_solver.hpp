@@ -140,6 +140,9 @@ class PressureSolver {
     /// default. Used only when the PC is BoomerAMG and the KSP is not preonly (another PC, or
     /// preonly, gets A itself). The same value on every rank. Local, no communication.
     void set_pc_drop(Real drop_below);
+    /// Whether the preconditioner is built from the sparser matrix (set_pc_drop > 0 and the PC
+    /// is BoomerAMG under a Krylov method).
+    bool pc_drop_active() const;
     /// Solves that failed with the sparser preconditioner and were repeated with A (the same
     /// on every rank).
     std::int64_t pc_fallbacks() const;

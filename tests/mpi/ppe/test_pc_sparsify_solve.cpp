@@ -62,6 +62,8 @@ TEST(PcSparsifySolve, SameAnswerFromASparserPreconditioner)
     }
     EXPECT_LT(global_max(difference) / global_max(scale), 1e-6);
     EXPECT_EQ(sparse.pc_fallbacks(), 0);
+    EXPECT_TRUE(sparse.pc_drop_active());
+    EXPECT_FALSE(full.pc_drop_active());
     const auto [kept, dropped] = sparse.pc_entries();
     const double nonzeros = sparse.check_matrix().nonzeros;
     EXPECT_GT(dropped, 0.3 * nonzeros);  // pairs between 2.5 and 4 l0: about half
@@ -132,4 +134,5 @@ TEST(PcSparsifySolve, OtherPreconditionersGetTheFullMatrix)
     EXPECT_LT(relative_error(p, pressure), 1e-6);
     EXPECT_EQ(solver.pc_entries().second, 0.0);
     EXPECT_EQ(solver.pc_fallbacks(), 0);
+    EXPECT_FALSE(solver.pc_drop_active());
 }
