@@ -95,6 +95,7 @@ void write_scheme(Writer& w, const SchemeConfig& s)
     w.real("gamma_limit", s.gamma_limit);
     w.text("gradient", to_string(s.gradient));
     w.real("xsph_eps", s.xsph_eps);
+    w.real("xsph_speed", s.xsph_speed);
     w.real("compressibility", s.compressibility);
     w.real("collision", s.collision);
     w.real("collision_distance", s.collision_distance);

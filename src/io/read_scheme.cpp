@@ -67,6 +67,7 @@ void apply_overrides(const MapReader& m, SchemeConfig& s)
     real("gamma_limit", s.gamma_limit);
     set_choice(m, "gradient", s.gradient, {GradientScheme::original, GradientScheme::conservative});
     real("xsph_eps", s.xsph_eps);
+    real("xsph_speed", s.xsph_speed);
     real("compressibility", s.compressibility);
     real("collision", s.collision);
     real("collision_distance", s.collision_distance);

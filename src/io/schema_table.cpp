@@ -136,6 +136,9 @@ void declare_scheme(std::vector<D>& v)
     comp("gradient", T::choice, "", "pressure gradient form")
         .one_of(names({GradientScheme::original, GradientScheme::conservative}));
     comp("xsph_eps", T::real, "", "XSPH-like velocity smoothing epsilon; 0 = off").in(closed(0, 1));
+    comp("xsph_speed", T::real, "m/s",
+         "XSPH on slow fluid only: pairs weighted by max(0, 1 - |u| / xsph_speed); 0 = all")
+        .in(ge(0));
     comp("compressibility", T::real, "1/Pa", "artificial compressibility; 0 = off").in(ge(0));
     comp("collision", T::real, "", "collision coefficient; 0 = off").in(closed(0, 1));
     comp("collision_distance", T::real, "l0", "distance below which particles collide")

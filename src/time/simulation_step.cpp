@@ -94,7 +94,7 @@ StepReport Simulation::step(Real dt)
         StageScope t(timers_, "smoothing");
         halo_.forward(particles_.velocity);
         xsph_smooth(neighbors_, config_.scheme.xsph_eps, constants_.lattice.n0, particles_,
-                    smooth_scratch_);
+                    smooth_scratch_, config_.scheme.xsph_speed);
     }
     if (config_.scheme.collision > 0) {
         StageScope t(timers_, "collision");

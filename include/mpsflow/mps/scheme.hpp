@@ -49,6 +49,9 @@ struct SchemeConfig {
     Real gamma_limit = 0.0;
     GradientScheme gradient = GradientScheme::original;
     Real xsph_eps = 0.0;
+    /// XSPH on slow fluid only: pair weight (f_i + f_j) / 2, f = max(0, 1 - |u| / xsph_speed)
+    /// [m/s] (time/xsph.hpp); 0 = every pair
+    Real xsph_speed = 0.0;
     Real compressibility = 0.0; ///< artificial compressibility [1/Pa]; 0 = off
     Real collision = 0.0;       ///< collision coefficient (K&O); 0 = off
     Real collision_distance = 0.5; ///< collision distance, in units of l0
