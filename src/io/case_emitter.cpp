@@ -99,6 +99,7 @@ void write_scheme(Writer& w, const SchemeConfig& s)
     w.real("compressibility", s.compressibility);
     w.real("collision", s.collision);
     w.real("collision_distance", s.collision_distance);
+    w.real("pressure_blend", s.pressure_blend);
     w.text("negative_pressure", to_string(s.negative_pressure));
     w.real("sound_speed", s.sound_speed);
     w.real("acoustic_courant", s.acoustic_courant);

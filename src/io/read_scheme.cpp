@@ -71,6 +71,7 @@ void apply_overrides(const MapReader& m, SchemeConfig& s)
     real("compressibility", s.compressibility);
     real("collision", s.collision);
     real("collision_distance", s.collision_distance);
+    real("pressure_blend", s.pressure_blend);
     set_choice(m, "negative_pressure", s.negative_pressure,
                {NegativePressure::keep, NegativePressure::clamp});
     real("sound_speed", s.sound_speed);

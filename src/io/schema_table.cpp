@@ -143,6 +143,9 @@ void declare_scheme(std::vector<D>& v)
     comp("collision", T::real, "", "collision coefficient; 0 = off").in(closed(0, 1));
     comp("collision_distance", T::real, "l0", "distance below which particles collide")
         .in(left_open(0, 1));
+    comp("pressure_blend", T::real, "",
+         "PPE solvers: keep blend P_solved + (1 - blend) P_previous on PPE rows; 1 = off")
+        .in(left_open(0, 1));
     comp("negative_pressure", T::choice, "", "what to do with negative pressures")
         .one_of(names({NegativePressure::keep, NegativePressure::clamp}));
     comp("sound_speed", T::real, "m/s",

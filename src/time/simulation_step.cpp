@@ -309,8 +309,13 @@ bool Simulation::solve_pressure(Real dt, StepReport& report)
         return false;
     }
     const bool clamp = config_.scheme.negative_pressure == NegativePressure::clamp;
+    // scheme.pressure_blend b < 1: b P_solved + (1 - b) P of the last step on PPE rows, which
+    // damps a pressure that alternates from step to step (cases/spillway/README.md, "Measured
+    // 2026-12-24"); particles_.pressure still holds the last step's pressure here.
+    const Real blend = config_.scheme.pressure_blend;
     for (LocalIndex i = 0; i < n; ++i) {
         Real p = roles_[i] >= 0 ? pressure_owned_[i] : 0.0;
+        if (roles_[i] >= 0 && blend < 1) p = blend * p + (1 - blend) * particles_.pressure[i];
         if (clamp) p = std::max(p, 0.0);
         particles_.pressure[i] = p;
     }

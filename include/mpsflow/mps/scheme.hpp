@@ -56,6 +56,9 @@ struct SchemeConfig {
     Real collision = 0.0;       ///< collision coefficient (K&O); 0 = off
     Real collision_distance = 0.5; ///< collision distance, in units of l0
     NegativePressure negative_pressure = NegativePressure::keep;
+    /// PPE solvers: the pressure kept is blend P_solved + (1 - blend) P_previous on the
+    /// particles with a PPE row (before the clamp); 1 = the solved pressure alone
+    Real pressure_blend = 1.0;
     Real sound_speed = 0.0;     ///< EOS / quasi-compressible sound speed [m/s]; 0 = derived
     Real acoustic_courant = 0.2;///< has_sound_speed(): the step obeys sound_speed dt / l0 <= this
     /// hs, tanaka-masunaga: add eq. 13's (P^{k+1} - P^k)/(c^2 dt^2)
