@@ -49,7 +49,7 @@ def probe_noise(run_dir, probe, t0, t1, bands=None):
     w = [x for tx, x in zip(t, p) if t0 <= tx <= t1]
     d = [b - a for a, b in zip(w, w[1:])]
     out['step_rms'] = math.sqrt(sum(x * x for x in d) / len(d)) if d else 0.0
-    if bands:
+    if bands and len(w) > 2:
         tw = [tx for tx in t if t0 <= tx <= t1]
         out['bands_hz'] = bands
         out['band_rms'] = band_rms(tw, w, bands)
@@ -74,6 +74,10 @@ def main():
         table[name] = {}
         for probe in a.probes:
             r = probe_noise(run, probe, t0, t1, a.bands)
+            if r['samples'] < 3:
+                print('| %s | %s | no samples in the window (the run ends at %.3f s) |||||'
+                      % (name, probe, r['end_time']))
+                continue
             if r['end_time'] < t1:
                 print('warning: %s ends at %.3f s, before the window ends' % (run, r['end_time']),
                       file=sys.stderr)
