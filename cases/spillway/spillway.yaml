@@ -19,8 +19,27 @@ physics:
   viscosity: 1.0e-6
   gravity: [0.0, -9.81]
 scheme:
+  # The single-layer preset without its XSPH, with collisions and a smaller relaxation
+  # (cases/spillway/README.md, "Measured 2026-12-24"):
+  # - xsph_eps 0: the preset's XSPH (0.05) raises the reservoir's level for the same discharge
+  #   and gives C = 1.66-1.77 instead of 2.01-2.03 (Hd/l0 = 10-15);
+  # - collision 0.2 keeps the toe jet together without it (it blows up at 0.5 s otherwise);
+  # - relaxation 0.3 (the preset's 0.5) and pressure_blend 0.8: at Hd/l0 = 15 and 20 the
+  #   reservoir's pressure flipped between 0 and 2-5 times hydrostatic on alternate steps with
+  #   0.5, and at Hd/l0 = 20 from 2.5 s on with 0.3 alone; blending the solved pressure with
+  #   the last step's damps that alternation (0.5 damps it more but rings after the start:
+  #   -32 % at the t = 0.01 s hydrostatic check);
+  # - negative_pressure clamp: with pressures kept the nappe is sucked onto the crest (C 8 %
+  #   over the WES value at Hd/l0 = 10) and Hd/l0 = 20 blew up at the toe.
+  # The reservoir's pressure then carries a global mode of 8-12 % rms at 10-100 Hz (right in
+  # the time mean); --set scheme.xsph_eps=0.005 brings it to 3 % at C 5 % lower.
   preset: single-layer
   kernel: wendland
+  xsph_eps: 0.0
+  collision: 0.2
+  relaxation: 0.3
+  pressure_blend: 0.8
+  negative_pressure: clamp
 time:
   end: 4.0
   courant: 0.2

@@ -17,15 +17,14 @@ Checks:
   spillway_hydrostatic  cases/spillway at its default Hd/l0 = 10 to t = 0.01 s: the reservoir
                     probe (1 Hd above the bed at x = -6 Hd) within 2 % of rho g (level - y)
                     (issue 5's check at t = 0.01 s; the level is the case's initial 4.8 Hd).
-  spillway_steady   (label full, about 5 min) Hd/l0 = 10 with negative pressures clamped to 4 s,
-                    figures over [3, 4] s against the physical references of issue 5: outlet
+  spillway_steady   (label full, about 5 min) the case as it is (Hd/l0 = 10) to 4 s, figures
+                    over [3, 4] s against the physical references of issue 5: outlet
                     discharge within 3 % of the inflow, no penetrations, C within 5 % of the WES
                     design-head value 2.225 m^0.5/s and |p| < 0.1 rho g Hd at the crest points
-                    x/Hd >= 0. The last two FAIL today (C = 1.66, apex 0.24 rho g Hd; most of
-                    the C deficit is the preset's XSPH smoothing, docs/validation.md "Ogee
-                    spillway"); issue 5 asks for them at Hd/l0 >= 20,
-                    which takes 40 min here, so this test runs the coarsest resolution of the
-                    study.
+                    x/Hd >= 0. The last two FAIL today (2026-12-24: C = 2.011, -9.6 %; apex
+                    0.175 rho g Hd; docs/validation.md "Ogee spillway"); issue 5 asks for them
+                    at Hd/l0 >= 20, which took 41 min here beside another run, so this test runs the
+                    coarsest resolution of the study.
 
 Tolerance. The two implementations do the same arithmetic, but the script reads probes.csv,
 which holds 9 significant digits (each value within 5e-10 relative of the solver's). The means
@@ -130,7 +129,7 @@ def spillway_hydrostatic(args):
 def spillway_steady(args):
     out = os.path.join(args.work, 'spillway_steady')
     R.run(args, args.exe, out=out, extra=['run', R.case('spillway')],
-          sets=['time.end=4.0', 'output.interval=1.0', 'scheme.negative_pressure=clamp'])
+          sets=['time.end=4.0', 'output.interval=1.0'])
     m = measures(out, (3.0, 4.0))
     R.check(abs(m['q_outlet_over_q_in'] - 1) <= 0.03,
             'outlet / inflow discharge over [3, 4] s: %.4f (within 3 %%)' % m['q_outlet_over_q_in'])
