@@ -3,9 +3,9 @@
 reservoir pressure):
 
     python3 scripts/validation/pressure_noise.py RUN_DIR... [--window T0 T1]
-        [--probes reservoir near_inlet] [--json OUT]
+        [--probes reservoir near_inlet] [--bands F0 F1 ...] [--json OUT]
 
-From each RUN_DIR/probes.csv, over T0 <= t <= T1: the mean, noise_raw (std of the raw samples),
+From each RUN_DIR/probes.csv, over T0 <= t <= T1 (default: the whole record): the mean, noise_raw (std of the raw samples),
 noise_filtered (std of the centred 0.02 s running mean) and lag1 (lag-1 autocorrelation), with
 the definitions of scripts/mpsflow_metrics.py `noise` (imported, not reimplemented), and
 step_rms, the rms of the difference between consecutive samples (probes every step: the
@@ -60,7 +60,8 @@ def probe_noise(run_dir, probe, t0, t1, bands=None):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('runs', nargs='+')
-    ap.add_argument('--window', nargs=2, type=float, default=[0.5, 0.73], metavar=('T0', 'T1'))
+    ap.add_argument('--window', nargs=2, type=float, default=[0.0, float('inf')],
+                    metavar=('T0', 'T1'))
     ap.add_argument('--probes', nargs='+', default=['reservoir', 'near_inlet'])
     ap.add_argument('--bands', nargs='+', type=float, metavar='F')
     ap.add_argument('--json')
@@ -78,7 +79,7 @@ def main():
                 print('| %s | %s | no samples in the window (the run ends at %.3f s) |||||'
                       % (name, probe, r['end_time']))
                 continue
-            if r['end_time'] < t1:
+            if math.isfinite(t1) and r['end_time'] < t1:
                 print('warning: %s ends at %.3f s, before the window ends' % (run, r['end_time']),
                       file=sys.stderr)
             table[name][probe] = r
@@ -90,7 +91,8 @@ def main():
                                                    zip(a.bands, a.bands[1:], r['band_rms'])))
     if a.json:
         with open(a.json, 'w') as f:
-            json.dump({'window': [t0, t1], 'runs': table}, f, indent=1)
+            json.dump({'window': [t0, t1 if math.isfinite(t1) else None], 'runs': table}, f,
+                      indent=1)
 
 
 if __name__ == '__main__':

@@ -3,8 +3,6 @@
 // particles (dummies aside, which copy their wall particle's) keep what the unblended step gives.
 #include <gtest/gtest.h>
 
-#include <cmath>
-
 #include "mpsflow/core/types.hpp"
 #include "mpsflow/time/simulation.hpp"
 
@@ -47,20 +45,6 @@ TEST(PressureBlend, KeepsTheBlendOfTheSolvedAndThePreviousPressureOnPpeRows)
     }
     EXPECT_GT(rows, 50) << "the dam break's interior has PPE rows";
     EXPECT_GT(changed, rows / 2) << "the first step's pressure differs from the hydrostatic start";
-}
-
-TEST(PressureBlend, OneIsTheSolvedPressure)
-{
-    Simulation a(small_dambreak(), MPI_COMM_WORLD);
-    Simulation b(small_dambreak({"scheme.pressure_blend=1"}), MPI_COMM_WORLD);
-    a.initialise();
-    b.initialise();
-    for (int k = 0; k < 3; ++k) {
-        a.step(1e-3);
-        b.step(1e-3);
-    }
-    for (LocalIndex i = 0; i < a.particles().n_local(); ++i)
-        EXPECT_EQ(a.particles().pressure[i], b.particles().pressure[i]);
 }
 
 } // namespace

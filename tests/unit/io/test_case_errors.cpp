@@ -84,6 +84,8 @@ TEST(CaseErrors, ValuesOutOfRange)
     expect_error_at_edit("spacing: 0.004", "spacing: 0", "spacing", "must be > 0");
     expect_error_at_edit("spacing: 0.004", "spacing: -0.004", "spacing", "must be > 0");
     expect_error_at_edit("  density: 998.2", "  density: -998.2", "physics.density", "must be > 0");
+    expect_error_at_edit("scheme: single-layer", "scheme: {preset: single-layer, pressure_blend: 0}",
+                         "scheme.pressure_blend", "(0, 1]");
     expect_error_at_edit("  rtol: 1.0e-9", "  rtol: 2", "solver.rtol", "(0, 1)");
     expect_error_at_edit("  courant: 0.2", "  courant: .inf", "time.courant", "expected a number");
     expect_error_at_edit("      max: [0.146, 0.292]", "      max: [0.146, -0.1]",
