@@ -23,8 +23,8 @@ Checks:
                     design-head value 2.225 m^0.5/s and |p| < 0.1 rho g Hd at the crest points
                     x/Hd >= 0. The last two FAIL today (2026-12-24: C = 2.011, -9.6 %; apex
                     0.175 rho g Hd; docs/validation.md "Ogee spillway"); issue 5 asks for them
-                    at Hd/l0 >= 20, which took 41 min here beside another run, so this test runs the
-                    coarsest resolution of the study.
+                    at Hd/l0 >= 20, which took 41 min here beside another run, so this test
+                    runs the coarsest resolution of the study.
 
 Tolerance. The two implementations do the same arithmetic, but the script reads probes.csv,
 which holds 9 significant digits (each value within 5e-10 relative of the solver's). The means
