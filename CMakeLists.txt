@@ -21,6 +21,10 @@ find_library(METIS_LIBRARY metis REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
+# Floating-point operations are assumed not to trap, which lets GCC vectorise selects such as
+# the kernels' `r < r_e ? w : 0` (mps/kernel.hpp). Values are unchanged; only a run with
+# floating-point traps enabled (PETSc's -fp_trap) could see an operation the branch avoided.
+add_compile_options(-fno-trapping-math)
 if(MPSFLOW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

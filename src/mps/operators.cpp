@@ -85,17 +85,23 @@ void number_density(const NeighborList& list, std::vector<Real>& pnd, std::vecto
 
 void gradient(const NeighborList& list, const std::vector<VecD>& position,
               const std::vector<Real>& phi, Real n0, std::vector<VecD>& grad,
-              const std::vector<char>& use)
+              const std::vector<char>& use, const std::vector<char>& rows)
 {
     check_weights(list, "gradient");
     check_columns(list, phi.size(), use, "gradient");
     check_columns(list, position.size(), {}, "gradient");
+    require(rows.empty() || rows.size() >= static_cast<Size>(list.n_rows()),
+            "gradient: rows[] shorter than the list's rows");
     require(n0 > 0, "gradient: n0 must be positive");
-    const LocalIndex rows = list.n_rows();
-    ensure_rows(grad, rows);
+    const LocalIndex n_rows = list.n_rows();
+    ensure_rows(grad, n_rows);
     const bool all = use.empty();
     const Real coef = kDim / n0;
-    for (LocalIndex i = 0; i < rows; ++i) {
+    for (LocalIndex i = 0; i < n_rows; ++i) {
+        if (!rows.empty() && !rows[static_cast<Size>(i)]) {
+            grad[static_cast<Size>(i)] = VecD{};
+            continue;
+        }
         const auto b = static_cast<Size>(list.offset[static_cast<Size>(i)]);
         const auto e = static_cast<Size>(list.offset[static_cast<Size>(i) + 1]);
         // phi'_i: minimum over i and its used neighbours within r_e (w_ij > 0).

@@ -162,6 +162,7 @@ LocalIndex Halo::exchange(Particles& particles, const Decomposition& decompositi
                 " ranks, communicator has " + std::to_string(size_));
     particles.clear_ghosts();
     clear_plan();
+    if (size_ == 1) return 0;  // every cell is ours: nothing leaves (owner_of clamps to a cell)
 
     const LocalIndex n = particles.n_local();
     std::vector<char> keep(static_cast<std::size_t>(n), 1);
@@ -196,6 +197,10 @@ void Halo::build(Particles& particles, const Decomposition& decomposition)
     particles.clear_ghosts();
     clear_plan();
     n_local_ = particles.n_local();
+    if (size_ == 1) {  // no other rank: no ghosts, an empty plan
+        built_ = true;
+        return;
+    }
 
     // Per destination rank, the owned particles it needs, in our order.
     std::vector<std::vector<LocalIndex>> lists(static_cast<std::size_t>(size_));

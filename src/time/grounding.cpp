@@ -1,6 +1,7 @@
 #include "mpsflow/time/grounding.hpp"
 
 #include <mpi.h>
+#include <algorithm>
 #include <limits>
 #include <numeric>
 
@@ -21,11 +22,14 @@ class UnionFind {
         }
         return i;
     }
-    void join(std::size_t a, std::size_t b)
+    /// Joins the group of b to the group whose root is `root`; returns the joined root.
+    std::size_t join_root(std::size_t root, std::size_t b)
     {
-        a = find(a);
         b = find(b);
-        if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+        if (b == root) return root;
+        const std::size_t low = std::min(root, b);
+        parent_[std::max(root, b)] = low;
+        return low;
     }
 
   private:
@@ -44,18 +48,24 @@ std::vector<LocalIndex> find_pins(const NeighborList& list, const Halo& halo, Lo
     std::vector<std::uint8_t> grounded_root(n, 0);
     // The list is symmetric among owned particles: each owned pair is joined once, from the
     // row of its lower index.
+    // i's root is found once per row and carried along its joins.
     for (LocalIndex i = 0; i < n_local; ++i) {
         if (!active[i]) continue;
+        std::size_t root = groups.find(static_cast<std::size_t>(i));
         for (auto k = list.offset[i]; k < list.offset[i + 1]; ++k) {
             const LocalIndex j = list.index[k];
-            if (j > i && j < n_local && active[j] && list.w_lap[k] > 0) groups.join(i, j);
+            if (j > i && j < n_local && active[j] && list.w_lap[k] > 0)
+                root = groups.join_root(root, static_cast<std::size_t>(j));
         }
     }
+    // A row whose group is already grounded need not look for a Dirichlet neighbour.
     for (LocalIndex i = 0; i < n_local; ++i) {
         if (!active[i]) continue;
+        const std::size_t root = groups.find(static_cast<std::size_t>(i));
+        if (grounded_root[root]) continue;
         for (auto k = list.offset[i]; k < list.offset[i + 1]; ++k) {
             if (list.w_lap[k] > 0 && dirichlet[list.index[k]]) {
-                grounded_root[groups.find(i)] = 1;
+                grounded_root[root] = 1;
                 break;
             }
         }

@@ -32,6 +32,10 @@ void conservative_gradient(const NeighborList& list, const Particles& p, Real n0
 {
     const Real coef = kDim / n0;
     for (LocalIndex i = 0; i < list.n_rows(); ++i) {
+        if (p.kind[static_cast<Size>(i)] != Kind::fluid) {
+            grad[static_cast<Size>(i)] = VecD{};
+            continue;
+        }
         const VecD xi = p.position[static_cast<Size>(i)];
         const Real pi = p.pressure[static_cast<Size>(i)];
         VecD g{};
@@ -84,7 +88,10 @@ void pressure_gradient(const GradientParams& gp, const NeighborList& list, const
 {
     require(gp.n0 > 0, "pressure_gradient: n0 must be positive");
     if (gp.form == GradientScheme::original) {
-        gradient(list, p.position, p.pressure, gp.n0, grad);
+        std::vector<char> fluid(static_cast<Size>(list.n_rows()));
+        for (LocalIndex i = 0; i < list.n_rows(); ++i)
+            fluid[static_cast<Size>(i)] = p.kind[static_cast<Size>(i)] == Kind::fluid;
+        gradient(list, p.position, p.pressure, gp.n0, grad, {}, fluid);
     } else {
         require(p.pressure.size() >= static_cast<Size>(list.n_columns()) &&
                     p.position.size() >= static_cast<Size>(list.n_columns()),

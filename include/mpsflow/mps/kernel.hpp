@@ -19,20 +19,25 @@ constexpr Real kMinDistanceFraction = 0.01;
 /// w(r) for the kernel `type` with radius r_e.
 Real kernel_weight(KernelType type, Real r, Real r_e);
 
+// Both are evaluated unconditionally and then selected, so that loops over them vectorise
+// (a division under a branch is not speculated by the compiler); the selected values are the
+// same as with the branch.
+
 /// The standard kernel (eq. 6a) with the coincident-particle guard. Inline for hot loops.
 inline Real standard_weight(Real r, Real r_e)
 {
-    return r < r_e ? r_e / std::max(r, kMinDistanceFraction * r_e) - 1.0 : 0.0;
+    const Real w = r_e / std::max(r, kMinDistanceFraction * r_e) - 1.0;
+    return r < r_e ? w : 0.0;
 }
 
 /// The 2-D Wendland C2 kernel (eq. 6b). Inline for hot loops.
 inline Real wendland_weight(Real r, Real r_e)
 {
-    if (!(r < r_e)) return 0.0;
     const Real q = std::max(r, Real(0)) / r_e;
     const Real a = 1.0 - q;
     const Real a2 = a * a;
-    return 7.0 / (std::numbers::pi * r_e * r_e) * (1.0 + 4.0 * q) * (a2 * a2);
+    const Real w = 7.0 / (std::numbers::pi * r_e * r_e) * (1.0 + 4.0 * q) * (a2 * a2);
+    return r < r_e ? w : 0.0;
 }
 
 } // namespace mpsflow

@@ -34,9 +34,10 @@ void number_density(const NeighborList& list, std::vector<Real>& pnd, std::vecto
 /// Neighbours with use[j] == 0 are skipped in the minimum and in the sum (empty = all).
 /// Directions and r_ij^2 come from `position`, which must be the positions the list was built
 /// from. A coincident neighbour (r_ij = 0, no direction) contributes nothing. Requires n0 > 0.
+/// Rows with rows[i] == 0 are not computed and get a zero gradient (empty = every row).
 void gradient(const NeighborList& list, const std::vector<VecD>& position,
               const std::vector<Real>& phi, Real n0, std::vector<VecD>& grad,
-              const std::vector<char>& use = {});
+              const std::vector<char>& use = {}, const std::vector<char>& rows = {});
 
 /// Laplacian of a scalar, eq. 4: 2d/(n0_lap lambda) sum_j (phi_j - phi_i) w_lap_ij, with n0_lap
 /// and lambda from lattice_constants (exact for quadratic fields on the lattice). Requires

@@ -21,7 +21,8 @@
 //   original      (P_j - P'_i) column_gradient_weights(j)
 //   conservative  (P_i + P_j - 2 Pr_ij) column_gradient_weights(j)
 // Inputs: positions and pressures of all columns (ghosts current), kinds and, for columns,
-// normals and curvatures. `grad` is resized to at least the list's rows.
+// normals and curvatures. `grad` is resized to at least the list's rows; only fluid rows are
+// computed (the corrector moves nothing else), every other row gets a zero gradient.
 #include <vector>
 
 #include "mpsflow/bc/wall_columns.hpp"

@@ -174,6 +174,21 @@ TEST(Operators, GradientMinimumCorrectionAndUseMask)
     EXPECT_NEAR(grad[1][0], expected, 1e-9);
 }
 
+TEST(Operators, GradientRowMaskZeroesSkippedRowsOnly)
+{
+    Three t;
+    const Real n0 = 6.5;
+    std::vector<VecD> all, masked(3, VecD{7.0, 7.0});
+    gradient(t.list, t.position, t.phi, n0, all);
+    gradient(t.list, t.position, t.phi, n0, masked, {}, {1, 0, 1});
+    ASSERT_NE(all[1][0], 0.0);  // the skipped row would have a gradient
+    EXPECT_EQ(masked[1][0], 0.0);
+    EXPECT_EQ(masked[1][1], 0.0);
+    for (int i : {0, 2})
+        for (int d = 0; d < kDim; ++d) EXPECT_EQ(masked[i][d], all[i][d]);
+    EXPECT_THROW(gradient(t.list, t.position, t.phi, n0, masked, {}, {1, 0}), InternalError);
+}
+
 TEST(Operators, LaplacianUseMaskAndRowSubset)
 {
     Three t;
