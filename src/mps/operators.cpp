@@ -97,6 +97,7 @@ void gradient(const NeighborList& list, const std::vector<VecD>& position,
     ensure_rows(grad, n_rows);
     const bool all = use.empty();
     const Real coef = kDim / n0;
+    std::vector<Size> near; // the row's used entries within r_e, in list order
     for (LocalIndex i = 0; i < n_rows; ++i) {
         if (!rows.empty() && !rows[static_cast<Size>(i)]) {
             grad[static_cast<Size>(i)] = VecD{};
@@ -106,15 +107,18 @@ void gradient(const NeighborList& list, const std::vector<VecD>& position,
         const auto e = static_cast<Size>(list.offset[static_cast<Size>(i) + 1]);
         // phi'_i: minimum over i and its used neighbours within r_e (w_ij > 0).
         Real phi_min = phi[static_cast<Size>(i)];
+        near.clear();
         for (Size k = b; k < e; ++k) {
             const auto j = static_cast<Size>(list.index[k]);
-            if (list.w[k] > 0 && (all || use[j])) phi_min = std::min(phi_min, phi[j]);
+            if (list.w[k] > 0 && (all || use[j])) {
+                phi_min = std::min(phi_min, phi[j]);
+                near.push_back(k);
+            }
         }
         const VecD ri = position[static_cast<Size>(i)];
         VecD g{};
-        for (Size k = b; k < e; ++k) {
+        for (const Size k : near) {
             const auto j = static_cast<Size>(list.index[k]);
-            if (!(list.w[k] > 0) || !(all || use[j])) continue;
             const VecD dx = position[j] - ri;
             const Real r2 = norm2(dx);
             // Coincident particles have no direction: their term is dropped.

@@ -101,7 +101,7 @@ int stencil_ranges(const CellGrid& grid, const std::vector<int>& cell_start, int
 } // namespace
 
 void NeighborList::build(const std::vector<VecD>& position, LocalIndex n_rows, Real radius,
-                         const std::vector<GlobalId>& sort_by_id)
+                         const std::vector<GlobalId>& sort_by_id, const std::vector<char>& no_row)
 {
     require(radius > 0 && std::isfinite(radius), "NeighborList::build: radius must be positive");
     require(n_rows >= 0 && static_cast<std::size_t>(n_rows) <= position.size(),
@@ -110,10 +110,12 @@ void NeighborList::build(const std::vector<VecD>& position, LocalIndex n_rows, R
             "NeighborList::build: too many particles for 32-bit local indices");
     require(sort_by_id.empty() || sort_by_id.size() >= position.size(),
             "NeighborList::build: sort_by_id shorter than positions");
+    require(no_row.empty() || no_row.size() >= static_cast<std::size_t>(n_rows),
+            "NeighborList::build: no_row shorter than the rows");
     radius_ = radius;
     n_columns_ = static_cast<LocalIndex>(position.size());
     bin_particles(position, radius);
-    build_rows(position, n_rows, radius);
+    build_rows(position, n_rows, radius, no_row);
     if (!sort_by_id.empty()) sort_rows(sort_by_id);
     w.clear();
     w_lap.clear();
@@ -156,7 +158,8 @@ void NeighborList::bin_particles(const std::vector<VecD>& position, Real radius)
 // One CSR row per particle in [0, n_rows): scan the stencil of its cell. Every candidate is
 // written at the cursor and the cursor advances only if it is accepted (branch-free: acceptance
 // is unpredictable); square roots are taken in one pass at the end.
-void NeighborList::build_rows(const std::vector<VecD>& position, LocalIndex n_rows, Real radius)
+void NeighborList::build_rows(const std::vector<VecD>& position, LocalIndex n_rows, Real radius,
+                              const std::vector<char>& no_row)
 {
     const Real r2_max = radius * radius;
     offset.resize(static_cast<std::size_t>(n_rows) + 1);
@@ -164,6 +167,10 @@ void NeighborList::build_rows(const std::vector<VecD>& position, LocalIndex n_ro
     std::size_t cursor = 0;
     StencilRanges ranges{};
     for (LocalIndex i = 0; i < n_rows; ++i) {
+        if (!no_row.empty() && no_row[static_cast<std::size_t>(i)]) {
+            offset[static_cast<std::size_t>(i) + 1] = static_cast<std::int64_t>(cursor);
+            continue;
+        }
         std::size_t n_candidates = 0;
         const int n_ranges = stencil_ranges(grid_, cell_start_, particle_cell_[static_cast<std::size_t>(i)],
                                             ranges, n_candidates);

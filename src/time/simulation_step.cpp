@@ -58,7 +58,15 @@ StepReport Simulation::step(Real dt)
     }
     {   // 3. neighbours and PND at r*
         StageScope t(timers_, "neighbors");
-        neighbors_.build(particles_.position, particles_.n_local(), list_radius);
+        // Dummies only lend their PND to others and copy a wall particle's pressure: they
+        // need no row of their own (a quarter of the rows of the original scheme's tank).
+        no_row_.clear();
+        if (has_dummies_) {
+            no_row_.resize(static_cast<std::size_t>(particles_.n_local()));
+            for (LocalIndex i = 0; i < particles_.n_local(); ++i)
+                no_row_[static_cast<std::size_t>(i)] = particles_.kind[i] == Kind::dummy;
+        }
+        neighbors_.build(particles_.position, particles_.n_local(), list_radius, {}, no_row_);
         compute_weights(neighbors_, config_.scheme.kernel, constants_.r_e, constants_.r_lap);
     }
     {
@@ -324,19 +332,17 @@ bool Simulation::solve_pressure(Real dt, StepReport& report)
 
 void Simulation::copy_dummy_pressure()
 {
-    // A dummy particle carries the pressure of the wall particle it was generated behind;
-    // that wall particle is among its neighbours when the dummy is within reach of fluid.
+    // A dummy particle carries the pressure of the wall particle it was generated behind,
+    // found by id among the owned and ghost wall particles (the ghost layer, 5 l0 wide, holds
+    // every dummy's wall particle, which is within 3 l0 of it); 0 if it is not there.
+    const LocalIndex nt = particles_.n_total();
+    wall_of_id_.clear();
+    for (LocalIndex j = 0; j < nt; ++j)
+        if (particles_.kind[j] == Kind::wall) wall_of_id_.emplace(particles_.id[j], j);
     for (LocalIndex i = 0; i < particles_.n_local(); ++i) {
         if (particles_.kind[i] != Kind::dummy) continue;
-        Real p = 0;
-        for (auto k = neighbors_.offset[i]; k < neighbors_.offset[i + 1]; ++k) {
-            const LocalIndex j = neighbors_.index[k];
-            if (particles_.id[j] == particles_.wall_ref[i]) {
-                p = particles_.pressure[j];
-                break;
-            }
-        }
-        particles_.pressure[i] = p;
+        const auto it = wall_of_id_.find(particles_.wall_ref[i]);
+        particles_.pressure[i] = it == wall_of_id_.end() ? 0.0 : particles_.pressure[it->second];
     }
 }
 

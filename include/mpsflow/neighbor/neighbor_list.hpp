@@ -25,8 +25,12 @@ class NeighborList {
     /// sort_by_id.size() >= position.size() (InternalError otherwise). Non-finite positions get
     /// no neighbours and are nobody's neighbour. After a build, `w` and `w_lap` are empty until
     /// compute_weights fills them. Reuses its storage: no allocation once warm.
+    /// If `no_row` is non-empty (size >= n_rows), rows i with no_row[i] != 0 are left empty:
+    /// such a particle is still everybody's neighbour, but lists none itself (the list is then
+    /// not symmetric in those columns).
     void build(const std::vector<VecD>& position, LocalIndex n_rows, Real radius,
-               const std::vector<GlobalId>& sort_by_id = {});
+               const std::vector<GlobalId>& sort_by_id = {},
+               const std::vector<char>& no_row = {});
 
     LocalIndex n_rows() const { return static_cast<LocalIndex>(offset.empty() ? 0 : offset.size() - 1); }
     std::int64_t n_pairs() const { return offset.empty() ? 0 : offset.back(); }
@@ -48,7 +52,8 @@ class NeighborList {
         LocalIndex j;
     };
     void bin_particles(const std::vector<VecD>& position, Real radius);
-    void build_rows(const std::vector<VecD>& position, LocalIndex n_rows, Real radius);
+    void build_rows(const std::vector<VecD>& position, LocalIndex n_rows, Real radius,
+                    const std::vector<char>& no_row);
     void sort_rows(const std::vector<GlobalId>& sort_by_id);
 
     Real radius_ = 0;

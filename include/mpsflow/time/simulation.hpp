@@ -17,6 +17,7 @@
 #include <memory>
 #include <mpi.h>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "mpsflow/bc/wall_columns.hpp"
@@ -213,6 +214,8 @@ class Simulation {
     // Per-step scratch, kept to avoid allocation.
     std::vector<VecD> velocity_star_;
     std::vector<VecD> grad_;
+    std::vector<char> no_row_;   ///< owned dummies: no row in neighbors_ (nothing reads it)
+    std::unordered_map<GlobalId, LocalIndex> wall_of_id_; ///< copy_dummy_pressure's lookup
     std::vector<VecD> lap_u_;
     std::vector<std::int64_t> roles_;
     std::vector<Real> rhs_;

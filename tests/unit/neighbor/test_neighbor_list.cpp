@@ -156,6 +156,31 @@ TEST(NeighborList, FarOutlierAndNonFiniteParticles)
     EXPECT_TRUE(row_of(list, n - 1).empty());
 }
 
+TEST(NeighborList, NoRowLeavesThoseRowsEmptyAndTheOthersUnchanged)
+{
+    const auto pos = random_positions(900, 3, 0.5, 0.5);
+    NeighborList full, masked;
+    full.build(pos, 800, 0.06);
+    std::vector<char> no_row(800, 0);
+    for (std::size_t i = 0; i < no_row.size(); i += 3) no_row[i] = 1;
+    masked.build(pos, 800, 0.06, {}, no_row);
+    ASSERT_EQ(masked.n_rows(), 800);
+    std::size_t skipped_pairs = 0;
+    for (LocalIndex i = 0; i < 800; ++i) {
+        const Row want = row_of(full, i);
+        if (no_row[static_cast<std::size_t>(i)]) {
+            EXPECT_TRUE(row_of(masked, i).empty()) << "row " << i;
+            skipped_pairs += want.size();
+        } else {
+            // The same entries in the same order: sums over a row do not change.
+            EXPECT_EQ(row_of(masked, i), want) << "row " << i;
+        }
+    }
+    EXPECT_GT(skipped_pairs, 0u);
+    EXPECT_EQ(masked.n_pairs() + static_cast<std::int64_t>(skipped_pairs), full.n_pairs());
+    EXPECT_THROW(masked.build(pos, 800, 0.06, {}, std::vector<char>(799, 0)), InternalError);
+}
+
 TEST(NeighborList, RebuildWithFewerParticlesLeavesNoStaleData)
 {
     NeighborList list;
