@@ -53,16 +53,13 @@ std::string sparsify_blocks(const PpePattern<Index>& a, const Real* diag_value,
     }
     resize_for_overwrite(p.diag_offset, n + 1);
     resize_for_overwrite(p.off_offset, n + 1);
-    // One slot beyond the entries: the loops below write every entry at the cursor and advance
-    // it only if the entry is kept (branch-free: which entries drop is unpredictable). At
-    // least one slot each also keeps data() non-null for PETSc.
-    resize_for_overwrite(p.diag_column, n_diag + 1);
-    resize_for_overwrite(p.diag_value, n_diag + 1);
-    resize_for_overwrite(p.off_column, n_off + 1);
-    resize_for_overwrite(p.off_value, n_off + 1);
+    // At least one entry each, so that data() is never null for PETSc.
+    resize_for_overwrite(p.diag_column, n_diag > 0 ? n_diag : 1);
+    resize_for_overwrite(p.diag_value, n_diag > 0 ? n_diag : 1);
+    resize_for_overwrite(p.off_column, n_off > 0 ? n_off : 1);
+    resize_for_overwrite(p.off_value, n_off > 0 ? n_off : 1);
     result = PcSparsifyResult{};
     Index d_out = 0, o_out = 0;
-    std::int64_t n_dropped = 0;
     p.diag_offset[0] = p.off_offset[0] = 0;
     for (std::size_t r = 0; r < n; ++r) {
         Real dropped_sum = 0;
@@ -70,25 +67,27 @@ std::string sparsify_blocks(const PpePattern<Index>& a, const Real* diag_value,
         for (auto e = static_cast<std::size_t>(a.diag_offset[r]);
              e < static_cast<std::size_t>(a.diag_offset[r + 1]); ++e) {
             const Real v = diag_value[e];
-            const bool is_diagonal = static_cast<std::size_t>(a.diag_column[e]) == r;
-            if (is_diagonal) diagonal_at = d_out;
-            const bool keep = is_diagonal || !(std::abs(v) < drop_below);
+            if (static_cast<std::size_t>(a.diag_column[e]) == r) {
+                diagonal_at = d_out;
+            } else if (std::abs(v) < drop_below) {
+                dropped_sum += v;
+                ++result.dropped;
+                continue;
+            }
             p.diag_column[static_cast<std::size_t>(d_out)] = a.diag_column[e];
-            p.diag_value[static_cast<std::size_t>(d_out)] = v;
-            dropped_sum += keep ? 0.0 : v;
-            n_dropped += !keep;
-            d_out += static_cast<Index>(keep);
+            p.diag_value[static_cast<std::size_t>(d_out++)] = v;
         }
         for (auto e = static_cast<std::size_t>(a.off_offset[r]);
              e < static_cast<std::size_t>(a.off_offset[r + 1]); ++e) {
             const Real v = off_value[e];
-            const bool keep = !(std::abs(v) < drop_below);
-            p.off_column[static_cast<std::size_t>(o_out)] =
-                a.off_global ? a.off_global[a.off_column[e]] : a.off_column[e];
-            p.off_value[static_cast<std::size_t>(o_out)] = v;
-            dropped_sum += keep ? 0.0 : v;
-            n_dropped += !keep;
-            o_out += static_cast<Index>(keep);
+            if (std::abs(v) < drop_below) {
+                dropped_sum += v;
+                ++result.dropped;
+                continue;
+            }
+            const Index col = a.off_global ? a.off_global[a.off_column[e]] : a.off_column[e];
+            p.off_column[static_cast<std::size_t>(o_out)] = col;
+            p.off_value[static_cast<std::size_t>(o_out++)] = v;
         }
         if (diagonal_at < 0)
             return "row " + std::to_string(a.first_row + static_cast<std::int64_t>(r)) +
@@ -103,7 +102,6 @@ std::string sparsify_blocks(const PpePattern<Index>& a, const Real* diag_value,
         p.diag_offset[r + 1] = d_out;
         p.off_offset[r + 1] = o_out;
     }
-    result.dropped = n_dropped;
     result.kept = static_cast<std::int64_t>(d_out) + static_cast<std::int64_t>(o_out);
     return "";
 }
