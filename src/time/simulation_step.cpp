@@ -333,8 +333,10 @@ bool Simulation::solve_pressure(Real dt, StepReport& report)
 void Simulation::copy_dummy_pressure()
 {
     // A dummy particle carries the pressure of the wall particle it was generated behind,
-    // found by id among the owned and ghost wall particles (the ghost layer, 5 l0 wide, holds
-    // every dummy's wall particle, which is within 3 l0 of it); 0 if it is not there.
+    // found by id among the owned and ghost wall particles; 0 if it is neither, which can only
+    // happen deep in a corner block, out of every fluid particle's reach. (Until 2026-12-25 it
+    // was looked up in the dummy's own neighbour row, which left the last dummy row, at the
+    // list radius behind its wall, at 0; no fluid row reaches that row either.)
     const LocalIndex nt = particles_.n_total();
     wall_of_id_.clear();
     for (LocalIndex j = 0; j < nt; ++j)
