@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "mpsflow/core/default_init_allocator.hpp"
 #include "mpsflow/core/types.hpp"
 #include "mpsflow/core/vec.hpp"
 #include "mpsflow/neighbor/cell_grid.hpp"
@@ -38,11 +39,15 @@ class NeighborList {
     /// Number of positions of the last build (columns range over [0, n_columns)).
     LocalIndex n_columns() const { return n_columns_; }
 
+    /// Per-pair arrays: vectors whose resize does not zero what it adds (every entry is
+    /// written after a resize; core/default_init_allocator.hpp).
+    template <class T> using PairArray = std::vector<T, DefaultInitAllocator<T>>;
+
     std::vector<std::int64_t> offset;   ///< size n_rows + 1
-    std::vector<LocalIndex> index;      ///< neighbour j
-    std::vector<Real> distance;         ///< r_ij
-    std::vector<Real> w;                ///< kernel on r_e (filled by mps::compute_weights)
-    std::vector<Real> w_lap;            ///< kernel on r_e,lap (filled by mps::compute_weights)
+    PairArray<LocalIndex> index;        ///< neighbour j
+    PairArray<Real> distance;           ///< r_ij
+    PairArray<Real> w;                  ///< kernel on r_e (filled by mps::compute_weights)
+    PairArray<Real> w_lap;              ///< kernel on r_e,lap (filled by mps::compute_weights)
 
   private:
     /// One neighbour of the row being sorted by id (scratch for `sort_by_id`).
