@@ -333,10 +333,12 @@ bool Simulation::solve_pressure(Real dt, StepReport& report)
 void Simulation::copy_dummy_pressure()
 {
     // A dummy particle carries the pressure of the wall particle it was generated behind,
-    // found by id among the owned and ghost wall particles; 0 if it is neither, which can only
-    // happen deep in a corner block, out of every fluid particle's reach. (Until 2026-12-25 it
-    // was looked up in the dummy's own neighbour row, which left the last dummy row, at the
-    // list radius behind its wall, at 0; no fluid row reaches that row either.)
+    // found by id among the owned and ghost wall particles. It gets 0 if its wall particle is
+    // on another rank and farther away than the ghost layer (max(r_e, r_e,lap) + l0): the
+    // deepest dummies of a corner block, or rows beyond that with a large scheme.dummy_rows.
+    // Such a dummy is beyond the list radius of every fluid particle, so only the frames see
+    // it. (Until 2026-12-25 the wall particle was looked up in the dummy's own neighbour row,
+    // which left every dummy at or beyond the list radius from its wall at 0.)
     const LocalIndex nt = particles_.n_total();
     wall_of_id_.clear();
     for (LocalIndex j = 0; j < nt; ++j)
