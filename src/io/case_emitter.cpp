@@ -283,6 +283,7 @@ void write_run_control(Writer& w, const CaseConfig& c)
     w.real("rebalance_threshold", c.parallel.rebalance_threshold);
     w.integer("rebalance_check", c.parallel.rebalance_check);
     w.integer("ppe_row_weight", c.parallel.ppe_row_weight);
+    w.integer("reorder_interval", c.parallel.reorder_interval);
     w.end_map();
 }
 

@@ -12,6 +12,7 @@ void read_parallel(const MapReader& top, ParallelConfig& out)
     out.rebalance_threshold = m.real("rebalance_threshold");
     out.rebalance_check = static_cast<long>(m.integer("rebalance_check"));
     out.ppe_row_weight = static_cast<long>(m.integer("ppe_row_weight"));
+    out.reorder_interval = static_cast<long>(m.integer("reorder_interval"));
 }
 
 } // namespace mpsflow::io_detail

@@ -383,6 +383,9 @@ void declare_parallel(std::vector<D>& v)
     v.push_back(D("parallel.ppe_row_weight", T::integer, "6", "",
                   "work of a PPE row beyond its particle's 1")
                     .in(closed(0, 1000)));
+    v.push_back(D("parallel.reorder_interval", T::integer, "0", "steps",
+                  "steps between sorts of each rank's particles along a Z-order curve; 0 = never")
+                    .in(closed(0, 1e9)));
 }
 
 void declare_spillway(std::vector<D>& v)

@@ -14,6 +14,7 @@
 #include "mpsflow/diag/guards.hpp"
 #include "mpsflow/mps/kernel.hpp"
 #include "mpsflow/mps/operators.hpp"
+#include "mpsflow/particles/spatial_order.hpp"
 #include "mpsflow/time/grounding.hpp"
 #include "mpsflow/time/ppe_source.hpp"
 #include "mpsflow/time/ppe_source_literature.hpp"
@@ -37,6 +38,7 @@ StepReport Simulation::step(Real dt)
         StageScope t(timers_, "halo");
         refresh_decomposition();  // every parallel.rebalance_check steps
         halo_.exchange(particles_, *decomposition_);
+        reorder();                // every parallel.reorder_interval steps
         halo_.build(particles_, *decomposition_);
         keep_start_positions();   // r^n for outlets / discharge probes (open_boundaries.cpp)
     }
@@ -122,6 +124,18 @@ void Simulation::refresh_decomposition()
     // The flags carry the last step's PPE rows, except before the first step.
     if (!rebalancer_.due(step_count_)) return;
     rebalancer_.check(particles_, *decomposition_, halo_, comm_, step_count_ > 0, step_count_);
+}
+
+void Simulation::reorder()
+{
+    // Every parallel.reorder_interval steps, the owned particles (no ghosts now: exchange
+    // cleared them) are sorted along a Z-order curve of cells of the list radius, so that
+    // neighbours sit near each other in memory. Everything that outlives a step is either a
+    // particle field (permuted with the particles) or kept by particle id (PndHistory).
+    const long interval = config_.parallel.reorder_interval;
+    if (interval <= 0 || step_count_ % interval != 0) return;
+    const Real cell = std::max(constants_.r_lap, constants_.r_e);
+    particles_.permute_owned(z_order(particles_.position, particles_.n_local(), cell));
 }
 
 void Simulation::start_of_step_pnd()

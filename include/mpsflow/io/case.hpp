@@ -86,6 +86,7 @@ struct ParallelConfig {
     Real rebalance_threshold = 0.10; ///< re-partition above max/mean work = 1 + this
     long rebalance_check = 20;       ///< steps between imbalance checks
     long ppe_row_weight = 6;         ///< extra work units of a PPE row (a particle is 1)
+    long reorder_interval = 0;       ///< steps between Z-order sorts of the owned particles (0 = never)
 };
 
 /// The spillway figures of summary.json (section `spillway`; driver/spillway_summary.hpp): the

@@ -146,6 +146,7 @@ class Simulation {
 
   private:
     void refresh_decomposition();
+    void reorder();   ///< Z-order sort of the owned particles every parallel.reorder_interval steps
     void start_of_step_pnd();
     void viscosity();
     void predictor(Real dt);
