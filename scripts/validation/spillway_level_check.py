@@ -20,32 +20,16 @@ import json
 import os
 import sys
 
-import yaml
-
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
+sys.path.insert(0, HERE)
 import mpsflow_metrics as metrics  # noqa: E402
-
-
-def design_head(case):
-    for wall in case.get('geometry', {}).get('walls', []):
-        params = wall.get('params', {})
-        if 'design_head' in params:
-            return float(params['design_head'])
-    sys.exit('no wall with params.design_head in the run\'s case')
+import spillway_run  # noqa: E402
 
 
 def check(run, probe, probe_y, window):
-    with open(os.path.join(run, 'summary.json')) as f:
-        s = json.load(f)
-    sp = s.get('spillway')
-    if not sp:
-        sys.exit('%s: summary.json has no spillway section' % run)
-    case = yaml.safe_load(s['provenance']['case'])
-    rho = float(case['physics']['density'])
-    g = -float(case['physics']['gravity'][1])
-    l0 = float(case['spacing'])
-    hd = design_head(case)
+    c = spillway_run.load(run)
+    sp, rho, g, l0, hd = c['spillway'], c['rho'], c['g'], c['l0'], c['Hd']
     t0, t1 = window if window else sp['window']
     pr = metrics.read_probes(run)
     if probe not in pr:
