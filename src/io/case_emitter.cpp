@@ -101,6 +101,7 @@ void write_scheme(Writer& w, const SchemeConfig& s)
     w.real("collision_distance", s.collision_distance);
     w.real("pressure_blend", s.pressure_blend);
     w.text("negative_pressure", to_string(s.negative_pressure));
+    w.real("clamp_floor", s.clamp_floor);
     w.real("sound_speed", s.sound_speed);
     w.real("acoustic_courant", s.acoustic_courant);
     w.boolean("quasi_compressibility", s.quasi_compressibility);

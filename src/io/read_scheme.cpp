@@ -74,6 +74,7 @@ void apply_overrides(const MapReader& m, SchemeConfig& s)
     real("pressure_blend", s.pressure_blend);
     set_choice(m, "negative_pressure", s.negative_pressure,
                {NegativePressure::keep, NegativePressure::clamp});
+    real("clamp_floor", s.clamp_floor);
     real("sound_speed", s.sound_speed);
     real("acoustic_courant", s.acoustic_courant);
     if (m.has("quasi_compressibility"))

@@ -148,6 +148,9 @@ void declare_scheme(std::vector<D>& v)
         .in(left_open(0, 1));
     comp("negative_pressure", T::choice, "", "what to do with negative pressures")
         .one_of(names({NegativePressure::keep, NegativePressure::clamp}));
+    comp("clamp_floor", T::real, "Pa",
+         "negative_pressure clamp: pressures below this are raised to it; 0 = clamp at 0")
+        .in(closed(-1e9, 0));
     comp("sound_speed", T::real, "m/s",
          "sound speed of eos and of eq. 13's term (quasi-compressible); 0 = derived")
         .in(ge(0));

@@ -29,7 +29,7 @@ void eos_pressure(const EosParams& p, const std::vector<std::uint8_t>& active,
         particles.flags[i] |= flag::active;
         const Real ratio = (particles.pnd[i] + (missing.empty() ? 0.0 : missing[i])) / p.n0;
         Real P = b * (std::pow(ratio, kEosExponent) - 1.0);
-        if (p.clamp) P = std::max(P, 0.0);
+        if (p.clamp) P = std::max(P, p.floor);
         particles.pressure[i] = P;
     }
 }
@@ -98,6 +98,7 @@ void Simulation::explicit_pressure()
     p.sound_speed = constants_.sound_speed;
     p.n0 = constants_.lattice.n0;
     p.clamp = config_.scheme.negative_pressure == NegativePressure::clamp;
+    p.floor = config_.scheme.clamp_floor;
     static const std::vector<Real> none;
     eos_pressure(p, active, single_layer_ ? missing_ : none, particles_);
 }

@@ -338,7 +338,7 @@ bool Simulation::solve_pressure(Real dt, StepReport& report)
     for (LocalIndex i = 0; i < n; ++i) {
         Real p = roles_[i] >= 0 ? pressure_owned_[i] : 0.0;
         if (roles_[i] >= 0 && blend < 1) p = blend * p + (1 - blend) * particles_.pressure[i];
-        if (clamp) p = std::max(p, 0.0);
+        if (clamp) p = std::max(p, config_.scheme.clamp_floor);
         particles_.pressure[i] = p;
     }
     return true;

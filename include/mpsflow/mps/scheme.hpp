@@ -56,6 +56,8 @@ struct SchemeConfig {
     Real collision = 0.0;       ///< collision coefficient (K&O); 0 = off
     Real collision_distance = 0.5; ///< collision distance, in units of l0
     NegativePressure negative_pressure = NegativePressure::keep;
+    /// negative_pressure clamp: pressures below this are raised to it [Pa] (<= 0); 0 = at 0
+    Real clamp_floor = 0.0;
     /// PPE solvers: the pressure kept is blend P_solved + (1 - blend) P_previous on the
     /// particles with a PPE row (before the clamp); 1 = the solved pressure alone
     Real pressure_blend = 1.0;

@@ -36,6 +36,7 @@ struct EosParams {
     Real sound_speed = 0; ///< c [m/s], > 0
     Real n0 = 0;
     bool clamp = false;   ///< scheme.negative_pressure == clamp
+    Real floor = 0;       ///< with clamp: pressures below this are raised to it (scheme.clamp_floor)
 };
 
 /// P_i by eq. 15 for the owned particles with active[i] != 0 (their flag::active is set), with

@@ -1,7 +1,10 @@
 // scheme.pressure_blend (src/time/simulation_step.cpp): on the particles with a PPE row the
 // pressure kept after a step is blend P_solved + (1 - blend) P of the step before; the other
 // particles (dummies aside, which copy their wall particle's) keep what the unblended step gives.
+// scheme.clamp_floor: with the clamp, the stored pressure is max(P, floor).
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "mpsflow/core/types.hpp"
 #include "mpsflow/time/simulation.hpp"
@@ -45,6 +48,35 @@ TEST(PressureBlend, KeepsTheBlendOfTheSolvedAndThePreviousPressureOnPpeRows)
     }
     EXPECT_GT(rows, 50) << "the dam break's interior has PPE rows";
     EXPECT_GT(changed, rows / 2) << "the first step's pressure differs from the hydrostatic start";
+}
+
+TEST(ClampFloor, RaisesThePressuresBelowTheFloorToItAndKeepsTheRest)
+{
+    // scheme.clamp_floor F < 0 with negative_pressure clamp: the first step's stored pressure
+    // is max(P, F) of the unclamped run's (the solve is the same: same start, same guess).
+    // The column's first step, pressures kept, has about 100 negative ones, -5500 to -900 Pa.
+    const Real floor = -2000.0;
+    Simulation kept(small_dambreak({"scheme.negative_pressure=keep"}), MPI_COMM_WORLD);
+    Simulation floored(small_dambreak({"scheme.negative_pressure=clamp",
+                                       "scheme.clamp_floor=-2000"}),
+                       MPI_COMM_WORLD);
+    kept.initialise();
+    floored.initialise();
+    kept.step(1e-3);
+    floored.step(1e-3);
+    const Particles& a = kept.particles();
+    const Particles& b = floored.particles();
+    ASSERT_EQ(a.n_local(), b.n_local());
+    long below = 0, negative_kept = 0;
+    for (LocalIndex i = 0; i < a.n_local(); ++i) {
+        ASSERT_EQ(a.id[i], b.id[i]);
+        if (a.kind[i] == Kind::dummy) continue; // copies its wall particle's
+        EXPECT_EQ(b.pressure[i], std::max(a.pressure[i], floor)) << i;
+        below += a.pressure[i] < floor;
+        negative_kept += a.pressure[i] < 0 && a.pressure[i] >= floor;
+    }
+    EXPECT_GT(below, 0) << "some pressure of the first step lies below the floor";
+    EXPECT_GT(negative_kept, 0) << "some negative pressure lies between the floor and 0";
 }
 
 } // namespace
