@@ -1,9 +1,10 @@
 #pragma once
-// A cache-friendly order of the owned particles: along a Z-order (Morton) curve of square
-// cells. Particles that are near in space end up near in memory, so the neighbour loops, the
-// PPE rows and the matrix product touch fewer cache lines. The flow scrambles the initial
-// order (fluid particles overtake each other, inlet particles are appended at the end);
-// Simulation applies this order every parallel.reorder_interval steps (Particles::permute_owned).
+// An order of the owned particles along a Z-order (Morton) curve of square cells: particles
+// that are near in space end up near in memory, so that the neighbour loops, the PPE rows and
+// the matrix product can touch fewer cache lines once the flow has scrambled the initial order
+// (fluid particles overtake each other, inlet particles are appended at the end). Simulation
+// applies it every parallel.reorder_interval steps (Particles::permute_owned); what it gains is
+// measured in docs/performance.md, "Reordering the particles" (nothing, on the cases there).
 #include <array>
 #include <cstdint>
 #include <vector>

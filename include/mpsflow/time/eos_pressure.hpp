@@ -6,8 +6,8 @@
 //     P_i = rho c^2 / gamma ((n*_i / n0)^gamma - 1),      gamma = 7,
 // from the PND at the predicted positions; no linear system is solved. The same particles
 // get a pressure as would have a PPE unknown (non-surface fluid and wall particles; surface
-// particles keep P = 0), and scheme.negative_pressure applies. With single-layer walls n*_i
-// includes the missing-wall PND, as in the PND source.
+// particles keep P = 0), and scheme.negative_pressure (with scheme.clamp_floor) applies. With
+// single-layer walls n*_i includes the missing-wall PND, as in the PND source.
 //
 // Sound speed c = scheme.sound_speed, or, when that is 0, derived from the case as
 //     c = 10 max(sqrt(2 |g| H), |u0|_max)
