@@ -14,7 +14,15 @@ difference divided by --steps is what one step costs, set-up excluded. Counts ar
 interposer also times the blocking calls and the waits: `mpi_share_max` is the largest rank's
 time inside MPI per step over the step's stage time (rank 0's summary.json stages) -- an
 upper bound on what communication costs, since it includes waiting for the slower rank; that
-one does depend on the load.
+one does depend on the load. With --trace the interposer also records every collective and
+wait in call order; the k-th call of a kind on one rank is the k-th on the others, and the
+smallest of their times is what it costs the rank that arrives last. `mpi_s_per_step_paired`
+sums those minima per step: the communication itself, without the waiting. A kind whose call
+counts differ between ranks cannot be paired (`unpaired_kinds` names them: rank 0's receives
+of what it records, for instance) and is counted whole at the largest rank's time, waiting
+included (`mpi_s_per_step_unpaired`); `mpi_s_per_step_unwaited` is the sum of the two and
+`mpi_share_unwaited` its share of the step, an upper bound on what communication costs that
+excludes the waiting in every call that can be paired.
 Variants: cg = the default (KSP cg, preconditioned norm); pipecg = -ppe_ksp_type pipecg;
 single = -ppe_ksp_cg_single_reduction. All at the same rtol 1e-8; pipecg tests the
 unpreconditioned residual norm (PETSc's default for it), cg and single the preconditioned one,
@@ -50,7 +58,29 @@ def build_shim():
     return lib
 
 
-def run(exe, lib, np, l0, steps, variant, out):
+def unwaited_seconds(cnt, np):
+    """(sum over paired calls of the smallest time over ranks, the largest rank's time in the
+    unpaired kinds, unpaired kinds) of one run's traces ($MPI_COUNT_OUT.trace.<rank>)."""
+    per_rank = []
+    for r in range(np):
+        kinds = {}
+        with open('%s.trace.%d' % (cnt, r)) as f:
+            for line in f:
+                k, t = line.split()
+                kinds.setdefault(k, []).append(float(t))
+        per_rank.append(kinds)
+    paired, whole, unpaired = 0.0, 0.0, []
+    for k in sorted(set().union(*per_rank)):
+        series = [kinds.get(k, []) for kinds in per_rank]
+        if len(set(map(len, series))) == 1:
+            paired += sum(min(ts) for ts in zip(*series))
+        else:
+            unpaired.append(k)
+            whole += max(sum(ts) for ts in series)
+    return paired, whole, unpaired
+
+
+def run(exe, lib, np, l0, steps, variant, out, trace=False):
     dt = 0.2 * l0 / math.sqrt(2 * G * H)
     if os.path.isdir(out):
         shutil.rmtree(out)
@@ -62,7 +92,10 @@ def run(exe, lib, np, l0, steps, variant, out):
            '--set', 'time.dt_max=%.17g' % dt, '--set', 'time.end=%.17g' % (steps * dt),
            '--set', 'solver.rtol=1e-8', '--set', 'output.interval=0',
            '--set', 'output.fields=[position]'] + EXTRA_SETS + VARIANTS[variant]
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=dict(os.environ, OMP_NUM_THREADS='1'))
+    env = dict(os.environ, OMP_NUM_THREADS='1')
+    if trace:
+        cmd[1:1] = ['-x', 'MPI_COUNT_TRACE=1']
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=env)
     with open(os.path.join(out, 'summary.json')) as f:
         s = json.load(f)
     assert s['steps'] == steps, (out, s['steps'])
@@ -71,6 +104,8 @@ def run(exe, lib, np, l0, steps, variant, out):
         with open('%s.%d' % (cnt, r)) as f:
             ranks.append({k: float(v) if k.startswith('seconds_') else int(v)
                           for k, v in (line.split() for line in f)})
+    if trace:
+        s['unwaited'] = unwaited_seconds(cnt, np)
     return s, ranks
 
 
@@ -83,6 +118,8 @@ def main():
     ap.add_argument('--variants', nargs='+', default=['cg', 'pipecg', 'single'])
     ap.add_argument('--out', default='/tmp/mpsflow_bench_comm')
     ap.add_argument('--csv', default=None)
+    ap.add_argument('--trace', action='store_true',
+                    help='record the calls in order and report the unwaited MPI time')
     ap.add_argument('--set', action='append', default=[], metavar='KEY=VALUE',
                     help='case override for every run (repeatable)')
     args = ap.parse_args()
@@ -93,8 +130,8 @@ def main():
         for np in args.ranks:
             for v in args.variants:
                 base = os.path.join(args.out, 'l%g_np%d_%s' % (l0, np, v))
-                sa, ca = run(args.exe, lib, np, l0, 2, v, base + '_A')
-                sb, cb = run(args.exe, lib, np, l0, 2 + args.steps, v, base + '_B')
+                sa, ca = run(args.exe, lib, np, l0, 2, v, base + '_A', args.trace)
+                sb, cb = run(args.exe, lib, np, l0, 2 + args.steps, v, base + '_B', args.trace)
                 n = args.steps
                 it = (sb['ppe']['iterations_mean'] * sb['ppe']['solves'] -
                       sa['ppe']['iterations_mean'] * sa['ppe']['solves']) / n
@@ -122,6 +159,15 @@ def main():
                     'mpi_share_max': round(max(mpi_s) / step_s, 4) if step_s > 0 else 0,
                     'commit': sb['provenance']['commit'],
                 }
+                if args.trace:
+                    paired = (sb['unwaited'][0] - sa['unwaited'][0]) / n
+                    whole = (sb['unwaited'][1] - sa['unwaited'][1]) / n
+                    row['mpi_s_per_step_paired'] = round(paired, 5)
+                    row['mpi_s_per_step_unpaired'] = round(whole, 5)
+                    row['mpi_s_per_step_unwaited'] = round(paired + whole, 4)
+                    row['mpi_share_unwaited'] = round((paired + whole) / step_s, 4) if step_s > 0 else 0
+                    row['unpaired_kinds'] = ' '.join(sorted(set(sa['unwaited'][2]) |
+                                                            set(sb['unwaited'][2])))
                 row['send_bytes_per_ghost_per_step'] = round(
                     1024 * row['send_kb_per_step_mean'] / row['ghosts_mean'], 1) if row['ghosts_mean'] else 0
                 rows.append(row)

@@ -3,6 +3,10 @@
  * point-to-point sends, and the wall time spent inside the blocking calls and the waits
  * (MPI_Wait*, where non-blocking exchanges spend theirs); written at MPI_Finalize to
  * $MPI_COUNT_OUT.<rank> (nothing if unset). The time includes waiting for the other ranks.
+ * With MPI_COUNT_TRACE=1 every timed call of a collective or a wait is also recorded in order,
+ * as "kind seconds" lines in $MPI_COUNT_OUT.trace.<rank>: the k-th collective of one rank is
+ * the k-th of every other, so the smallest of their times is what the call costs the rank
+ * that arrives last, i.e. the call without the waiting (scripts/bench/bench_comm.py --trace).
  *
  *   mpicc -O2 -shared -fPIC -o /tmp/libmpi_count.so scripts/bench/mpi_count.c
  *   scripts/mpirun.sh -n 2 -x LD_PRELOAD=/tmp/libmpi_count.so -x MPI_COUNT_OUT=/tmp/c mpsflow run ...
@@ -23,13 +27,41 @@ static const char *names[KINDS] = {"Allreduce", "Iallreduce", "Reduce", "Bcast",
 static long long calls[KINDS];
 static double seconds[KINDS];
 
+/* The trace (MPI_COUNT_TRACE=1): kind and duration of every timed call, in call order. */
+static int trace_on = -1;
+static unsigned char *trace_kind;
+static double *trace_seconds;
+static size_t trace_n, trace_cap;
+
+static void record(int kind, double s)
+{
+    if (trace_on < 0) {
+        const char *e = getenv("MPI_COUNT_TRACE");
+        trace_on = e && e[0] == '1';
+    }
+    if (!trace_on || kind == ISEND || kind == IRECV) return;
+    if (trace_n == trace_cap) {
+        const size_t cap = trace_cap ? 2 * trace_cap : 65536;
+        unsigned char *k = realloc(trace_kind, cap);
+        double *d = realloc(trace_seconds, cap * sizeof *d);
+        if (!k || !d) { trace_on = 0; return; }
+        trace_kind = k;
+        trace_seconds = d;
+        trace_cap = cap;
+    }
+    trace_kind[trace_n] = (unsigned char)kind;
+    trace_seconds[trace_n++] = s;
+}
+
 /* Count the call of `kind` and time `call` (an expression returning the MPI error code). */
 #define TIMED(kind, call)                                                                       \
     do {                                                                                        \
         ++calls[kind];                                                                          \
         const double t0_ = PMPI_Wtime();                                                        \
         const int rc_ = (call);                                                                 \
-        seconds[kind] += PMPI_Wtime() - t0_;                                                    \
+        const double s_ = PMPI_Wtime() - t0_;                                                   \
+        seconds[kind] += s_;                                                                    \
+        record(kind, s_);                                                                       \
         return rc_;                                                                             \
     } while (0)
 static long long send_bytes, send_to_self;
@@ -99,6 +131,15 @@ int MPI_Finalize(void)
             for (int k = 0; k < KINDS; ++k) fprintf(f, "seconds_%s %.6f\n", names[k], seconds[k]);
             fprintf(f, "send_bytes %lld\nsend_to_self %lld\n", send_bytes, send_to_self);
             fclose(f);
+        }
+        if (trace_n) {
+            snprintf(path, sizeof path, "%s.trace.%d", out, rank);
+            f = fopen(path, "w");
+            if (f) {
+                for (size_t i = 0; i < trace_n; ++i)
+                    fprintf(f, "%s %.9f\n", names[trace_kind[i]], trace_seconds[i]);
+                fclose(f);
+            }
         }
     }
     return PMPI_Finalize();
