@@ -182,7 +182,12 @@ const char* to_string(SourceScheme v)
 }
 const char* to_string(GradientScheme v)
 {
-    return v == GradientScheme::original ? "original" : "conservative";
+    switch (v) {
+    case GradientScheme::original: return "original";
+    case GradientScheme::conservative: return "conservative";
+    case GradientScheme::symmetric: return "symmetric";
+    }
+    return "?";
 }
 const char* to_string(NegativePressure v)
 {
