@@ -65,8 +65,7 @@ void apply_overrides(const MapReader& m, SchemeConfig& s)
     real("relaxation", s.relaxation);
     real("gamma", s.gamma);
     real("gamma_limit", s.gamma_limit);
-    set_choice(m, "gradient", s.gradient, {GradientScheme::original, GradientScheme::conservative,
-                                           GradientScheme::symmetric});
+    set_choice(m, "gradient", s.gradient, {GradientScheme::original, GradientScheme::conservative});
     real("xsph_eps", s.xsph_eps);
     real("xsph_speed", s.xsph_speed);
     real("compressibility", s.compressibility);

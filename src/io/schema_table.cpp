@@ -134,8 +134,7 @@ void declare_scheme(std::vector<D>& v)
          "pnd-difference: largest |n^t - n0| / n0 the gamma term corrects; 0 = no limit")
         .in(ge(0));
     comp("gradient", T::choice, "", "pressure gradient form")
-        .one_of(names({GradientScheme::original, GradientScheme::conservative,
-                                           GradientScheme::symmetric}));
+        .one_of(names({GradientScheme::original, GradientScheme::conservative}));
     comp("xsph_eps", T::real, "", "XSPH-like velocity smoothing epsilon; 0 = off").in(closed(0, 1));
     comp("xsph_speed", T::real, "m/s",
          "XSPH on slow fluid only: pairs weighted by max(0, 1 - |u| / xsph_speed); 0 = all")

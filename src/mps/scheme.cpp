@@ -182,12 +182,7 @@ const char* to_string(SourceScheme v)
 }
 const char* to_string(GradientScheme v)
 {
-    switch (v) {
-    case GradientScheme::original: return "original";
-    case GradientScheme::conservative: return "conservative";
-    case GradientScheme::symmetric: return "symmetric";
-    }
-    return "?";
+    return v == GradientScheme::original ? "original" : "conservative";
 }
 const char* to_string(NegativePressure v)
 {

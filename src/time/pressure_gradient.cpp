@@ -54,34 +54,6 @@ void conservative_gradient(const NeighborList& list, const Particles& p, Real n0
     }
 }
 
-void symmetric_gradient(const NeighborList& list, const Particles& p, Real n0,
-                        const std::vector<Real>& excess, std::vector<VecD>& grad)
-{
-    const Real coef = kDim / n0;
-    for (LocalIndex i = 0; i < list.n_rows(); ++i) {
-        if (p.kind[static_cast<Size>(i)] != Kind::fluid) {
-            grad[static_cast<Size>(i)] = VecD{};
-            continue;
-        }
-        const VecD xi = p.position[static_cast<Size>(i)];
-        const Real pi = p.pressure[static_cast<Size>(i)];
-        const Real si = excess[static_cast<Size>(i)];
-        VecD g{};
-        for (auto k = list.offset[static_cast<Size>(i)]; k < list.offset[static_cast<Size>(i) + 1];
-             ++k) {
-            const Real w = list.w[static_cast<Size>(k)];
-            if (!(w > 0))
-                continue;
-            const auto j = static_cast<Size>(list.index[static_cast<Size>(k)]);
-            const VecD dx = p.position[j] - xi;
-            const Real r2 = norm2(dx);
-            if (r2 > 0)
-                g += dx * ((p.pressure[j] - pi + 0.5 * (si + excess[j])) * w / r2);
-        }
-        grad[static_cast<Size>(i)] = g * coef;
-    }
-}
-
 void add_columns(const GradientParams& gp, const NeighborList& list, const Particles& p,
                  std::vector<VecD>& grad)
 {
@@ -100,14 +72,8 @@ void add_columns(const GradientParams& gp, const NeighborList& list, const Parti
             if (p.kind[j] != Kind::wall || !(list.w[static_cast<Size>(k)] > 0))
                 continue;
             const Real pj = p.pressure[j];
-            Real factor = 0;
-            switch (gp.form) {
-            case GradientScheme::original: factor = pj - p_min; break;
-            case GradientScheme::conservative: factor = pair_coefficient(pi, pj); break;
-            case GradientScheme::symmetric:
-                factor = pj - pi + 0.5 * ((*gp.excess)[static_cast<Size>(i)] + (*gp.excess)[j]);
-                break;
-            }
+            const Real factor =
+                gp.form == GradientScheme::original ? pj - p_min : pair_coefficient(pi, pj);
             g += factor *
                  column_gradient_weights(gp.wall, xi, p.position[j], p.normal[j], p.curvature[j]);
         }
@@ -116,18 +82,6 @@ void add_columns(const GradientParams& gp, const NeighborList& list, const Parti
 }
 
 } // namespace
-
-void neighbourhood_excess(const NeighborList& list, const std::vector<Real>& pressure,
-                          std::vector<Real>& excess)
-{
-    require(pressure.size() >= static_cast<Size>(list.n_columns()),
-            "neighbourhood_excess: pressure shorter than the list's columns");
-    if (excess.size() < static_cast<Size>(list.n_columns()))
-        excess.resize(static_cast<Size>(list.n_columns()));
-    for (LocalIndex i = 0; i < list.n_rows(); ++i)
-        excess[static_cast<Size>(i)] =
-            pressure[static_cast<Size>(i)] - neighbourhood_minimum(list, pressure, i);
-}
 
 void pressure_gradient(const GradientParams& gp, const NeighborList& list, const Particles& p,
                        std::vector<VecD>& grad)
@@ -138,12 +92,6 @@ void pressure_gradient(const GradientParams& gp, const NeighborList& list, const
         for (LocalIndex i = 0; i < list.n_rows(); ++i)
             fluid[static_cast<Size>(i)] = p.kind[static_cast<Size>(i)] == Kind::fluid;
         gradient(list, p.position, p.pressure, gp.n0, grad, {}, fluid);
-    } else if (gp.form == GradientScheme::symmetric) {
-        require(gp.excess && gp.excess->size() >= static_cast<Size>(list.n_columns()),
-                "pressure_gradient: the symmetric form needs the excess of every column");
-        if (grad.size() < static_cast<Size>(list.n_rows()))
-            grad.resize(static_cast<Size>(list.n_rows()));
-        symmetric_gradient(list, p, gp.n0, *gp.excess, grad);
     } else {
         require(p.pressure.size() >= static_cast<Size>(list.n_columns()) &&
                     p.position.size() >= static_cast<Size>(list.n_columns()),

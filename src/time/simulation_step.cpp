@@ -373,12 +373,6 @@ void Simulation::corrector(Real dt)
     gp.n0 = constants_.lattice.n0;
     gp.columns = missing_everywhere();
     gp.wall = columns_;
-    if (gp.form == GradientScheme::symmetric) {
-        neighbourhood_excess(neighbors_, particles_.pressure, excess_);
-        excess_.resize(particles_.pressure.size());
-        halo_.forward(excess_);
-        gp.excess = &excess_;
-    }
     pressure_gradient(gp, neighbors_, particles_, grad_);
     const Real inv_rho = 1.0 / config_.physics.density;
     for (LocalIndex i = 0; i < n; ++i) {

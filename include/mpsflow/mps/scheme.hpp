@@ -21,7 +21,7 @@ enum class SourceScheme {
     kondo_koshizuka,    ///< Kondo & Koshizuka 2011, eq. 16
     eos,                ///< Shakibaeinia & Jin 2010, explicit EOS, eq. 15
 };
-enum class GradientScheme { original, conservative, symmetric };
+enum class GradientScheme { original, conservative };
 enum class NegativePressure { keep, clamp };
 /// Where the single-layer scheme adds the PND of the missing dummy rows (bc/wall_columns.hpp):
 ///   none     nowhere (the paper as printed; the density-invariance term, if on, still uses it)

@@ -5,8 +5,6 @@
 //                 P'_i = min(P_i, P_j over j within r_e)              (mps/operators.hpp)
 //   conservative  d/n0 sum_j (P_i + P_j - 2 Pr_ij) (r_j - r_i) w_ij / r_ij^2,
 //                 Pr_ij = min(0, P_i, P_j)
-//   symmetric     d/n0 sum_j (P_j - P_i + (s_i + s_j) / 2) (r_j - r_i) w_ij / r_ij^2,
-//                 s_i = P_i - P'_i >= 0 (P'_i as in the original)
 // The conservative form is antisymmetric: the term of the pair (i, j) in i's sum is minus the
 // term in j's, so with equal masses the pressure forces conserve linear momentum. It reproduces
 // a linear pressure field on the lattice (sum_j (P_i + P_j) r_ij w / r^2 = n0/d grad P there,
@@ -16,17 +14,6 @@
 // altogether on a lattice (P - P^ is then the same constant for every particle), leaving only
 // the repulsion of a distorted lattice; min(0, P_i, P_j) only differs from 0 where the
 // pressure is negative (negative_pressure: keep), and keeps those pairs repulsive.
-// The symmetric form is the original one with its repulsion made mutual: the original pair
-// term is (P_j - P_i) + s_i, the difference (exact for a linear field, zero for a constant
-// one) plus a push of strength s_i that i alone feels; here both members of a pair feel
-// (s_i + s_j) / 2, so that part of the force is equal and opposite. It keeps what the original
-// gives on a lattice (s is then the same for every particle of a linear field) and at a free
-// surface (a constant field gives s = 0 and no force), where the conservative form pushes the
-// layer under the surface outwards with P_i sum_j r_ij w / r^2. In a shear flow the original's
-// one-sided push decelerates the fluid as a whole (a 1 m/s stream 10 l0 deep over a flat bed,
-// inviscid, slows to 0.35 m/s at the bed within 0.4 m; cases/slide/README.md). s of the
-// ghosts is needed: GradientParams::excess holds s for every column (neighbourhood_excess on
-// the owned rows, then a halo forward).
 //
 // With `columns` set (single-layer walls, scheme.missing_wall = all), every wall neighbour j
 // within r_e adds its virtual dummy column (bc/wall_columns.hpp) at j's pressure, as the
@@ -50,15 +37,7 @@ struct GradientParams {
     Real n0 = 0;
     bool columns = false; ///< add the missing wall's dummy columns
     WallColumns wall;     ///< used when columns is set
-    /// symmetric: s_j = P_j - P'_j of every column of the list (ghosts current)
-    const std::vector<Real>* excess = nullptr;
 };
-
-/// s_i = P_i - P'_i (>= 0) of every row of `list`, P'_i the minimum of P_i and the pressures of
-/// its neighbours within r_e (entries with w > 0). `excess` is resized to at least the list's
-/// columns; entries beyond its rows are left for the caller's halo forward.
-void neighbourhood_excess(const NeighborList& list, const std::vector<Real>& pressure,
-                          std::vector<Real>& excess);
 
 void pressure_gradient(const GradientParams& params, const NeighborList& list,
                        const Particles& particles, std::vector<VecD>& grad);

@@ -215,7 +215,6 @@ class Simulation {
     // Per-step scratch, kept to avoid allocation.
     std::vector<VecD> velocity_star_;
     std::vector<VecD> grad_;
-    std::vector<Real> excess_;   ///< symmetric gradient: P - P' of every particle (ghosts too)
     std::vector<char> no_row_;   ///< owned dummies: no row in neighbors_ (nothing reads it)
     std::unordered_map<GlobalId, LocalIndex> wall_of_id_; ///< copy_dummy_pressure's lookup
     std::vector<VecD> lap_u_;
