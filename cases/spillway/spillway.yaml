@@ -29,8 +29,10 @@ scheme:
   #   0.5, and at Hd/l0 = 20 from 2.5 s on with 0.3 alone; blending the solved pressure with
   #   the last step's damps that alternation (0.5 damps it more but rings after the start:
   #   -32 % at the t = 0.01 s hydrostatic check);
-  # - negative_pressure clamp: with pressures kept the nappe is sucked onto the crest (C 8 %
-  #   over the WES value at Hd/l0 = 10) and Hd/l0 = 20 blew up at the toe.
+  # - negative_pressure clamp: with pressures kept the nappe is sucked onto the crest (-0.18 to
+  #   -0.59 rho g Hd along it at Hd/l0 = 10-20, where the WES shape gives about 0; C 2.333,
+  #   2.311, 2.133 at Hd/l0 = 10, 15, 20). Since the collisions it no longer blows up at the toe
+  #   (measured 2026-12-25, docs/validation.md "Pressures kept, with the case's scheme").
   # The reservoir's pressure then carries a global mode of 8-12 % rms at 10-100 Hz (right in
   # the time mean); --set scheme.xsph_eps=0.005 brings it to 3 % at C 5 % lower.
   preset: single-layer
