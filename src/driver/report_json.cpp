@@ -23,6 +23,8 @@ nlohmann::json scheme_json(const SchemeConfig& s)
     j["source"] = to_string(s.source);
     j["relaxation"] = s.relaxation;
     j["gamma"] = s.gamma;
+    j["gamma_limit"] = s.gamma_limit;
+    j["gamma_walls"] = s.gamma_walls;
     j["gradient"] = to_string(s.gradient);
     j["xsph_eps"] = s.xsph_eps;
     j["compressibility"] = s.compressibility;

@@ -93,6 +93,7 @@ void write_scheme(Writer& w, const SchemeConfig& s)
     w.real("relaxation", s.relaxation);
     w.real("gamma", s.gamma);
     w.real("gamma_limit", s.gamma_limit);
+    w.boolean("gamma_walls", s.gamma_walls);
     w.text("gradient", to_string(s.gradient));
     w.real("xsph_eps", s.xsph_eps);
     w.real("xsph_speed", s.xsph_speed);

@@ -133,6 +133,8 @@ void declare_scheme(std::vector<D>& v)
     comp("gamma_limit", T::real, "",
          "pnd-difference: largest |n^t - n0| / n0 the gamma term corrects; 0 = no limit")
         .in(ge(0));
+    comp("gamma_walls", T::boolean, "",
+         "pnd-difference: apply the gamma term to wall particles too");
     comp("gradient", T::choice, "", "pressure gradient form")
         .one_of(names({GradientScheme::original, GradientScheme::conservative}));
     comp("xsph_eps", T::real, "", "XSPH-like velocity smoothing epsilon; 0 = off").in(closed(0, 1));

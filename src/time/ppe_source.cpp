@@ -52,7 +52,8 @@ std::size_t ppe_source(const SourceParams& s, const Particles& p,
                 change += entry(missing_now, i) - entry(missing_start, i);
             const Real corrected = std::max(s.n0 - change, 0.1 * s.n0);
             b = s.relaxation * change / corrected;
-            if (p.kind[static_cast<std::size_t>(i)] == Kind::fluid && s.gamma > 0) {
+            const Kind kind = p.kind[static_cast<std::size_t>(i)];
+            if ((kind == Kind::fluid || (s.gamma_walls && kind == Kind::wall)) && s.gamma > 0) {
                 bool hit = false;
                 b += s.gamma *
                      density_error(n_t + entry(missing_start, i), s.n0, s.gamma_limit, &hit);

@@ -304,6 +304,7 @@ bool Simulation::solve_pressure(Real dt, StepReport& report)
         src.relaxation = config_.scheme.relaxation;
         src.gamma = config_.scheme.gamma;
         src.gamma_limit = config_.scheme.gamma_limit;
+        src.gamma_walls = config_.scheme.gamma_walls;
         src.missing_in_difference = missing_everywhere();
         static const std::vector<Real> none;
         if (!is_literature_source(src.source))

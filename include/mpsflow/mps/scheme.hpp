@@ -47,6 +47,9 @@ struct SchemeConfig {
     /// pnd-difference: the density-invariance term corrects at most this |n^t - n0| / n0 per
     /// step (time/ppe_source.hpp density_error); 0 = no limit
     Real gamma_limit = 0.0;
+    /// pnd-difference: apply the density-invariance term to wall particles too (with their
+    /// missing-wall PND), not only to fluid ones (time/ppe_source.hpp)
+    bool gamma_walls = false;
     GradientScheme gradient = GradientScheme::original;
     Real xsph_eps = 0.0;
     /// XSPH on slow fluid only: pair weight (f_i + f_j) / 2, f = max(0, 1 - |u| / xsph_speed)

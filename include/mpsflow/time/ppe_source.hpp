@@ -14,8 +14,13 @@
 //           + gamma rho / dt^2 E_L((n^t_i + m^t_i - n0) / n0)   on fluid particles only
 //       E_L(e) = e clamped to [-L, L], L = scheme.gamma_limit (E_L(e) = e when L = 0)
 // The second line is the density-invariance term (in the spirit of Tanaka & Masunaga, eq. 18)
-// that pulls the PND back to n0, with the missing wall rows added (METHOD.md section 6); it
-// is not applied to wall particles, whose PND is not n0 even at rest (METHOD.md section 9).
+// that pulls the PND back to n0, with the missing wall rows added (METHOD.md section 6); by
+// default it is not applied to wall particles, whose PND is not n0 even at rest with dummy
+// rows (METHOD.md section 9). With scheme.gamma_walls it is applied to them too: a single-layer
+// wall particle with its own column and fluid in front reads about n0 (bc/wall_columns.hpp),
+// and without the term its pressure answers only to how fast its PND changes. That brakes a
+// stream along the wall: on cases/slide the bed layer of an inviscid 1 m/s stream slows to
+// 0.35 U within 0.4 m without it and keeps 1.01 U with it (cases/slide/README.md).
 // The corrected denominator is floored at 0.1 n0: it reaches that only after a PND change of
 // 0.9 n0 within one step, far past any meaningful state, and it must not change sign.
 // The limit L keeps the density-invariance term what it is for, the correction of a slow
@@ -37,6 +42,7 @@ struct SourceParams {
     Real relaxation = 1;
     Real gamma = 0;
     Real gamma_limit = 0;               ///< 0 = no limit
+    bool gamma_walls = false;           ///< the gamma term on wall particles too
     bool missing_in_difference = false; ///< scheme.missing_wall == all
 };
 

@@ -50,3 +50,34 @@ TEST(SourcePndDifference, GammaLimitBoundsOnlyTheDensityInvarianceTerm)
     EXPECT_NEAR(free_rhs[1], scale * 0.5 * 0.01 / 4.99, 1e-6);
     EXPECT_DOUBLE_EQ(limited_rhs[1], free_rhs[1]);
 }
+
+TEST(SourcePndDifference, GammaWallsAddsTheDensityInvarianceTermToWallParticles)
+{
+    // A fluid and a wall particle with the same PNDs and missing-wall PNDs: without
+    // gamma_walls the wall particle gets the PND-change term only, with it the same gamma
+    // term as the fluid particle (the missing PND at the start counted in its error).
+    Particles p = make_particles({v(0, 0), v(5, 0)}, {v(0, 0), v(0, 0)},
+                                 {Kind::fluid, Kind::wall});
+    p.pnd = {4.9, 4.9};                          // n*
+    const std::vector<Real> n_start{4.0, 4.0};   // n^t
+    const std::vector<Real> missing_start{1.2, 1.2}, missing_now{1.1, 1.1};
+    SourceParams s;
+    s.source = SourceScheme::pnd_difference;
+    s.rho = 1000;
+    s.dt = 0.01;
+    s.n0 = 5.0;
+    s.relaxation = 0.3;
+    s.gamma = 0.1;
+    s.missing_in_difference = true;
+    std::vector<Real> fluid_only, with_walls;
+    ppe_source(s, p, {1, 1}, n_start, missing_now, missing_start, fluid_only);
+    s.gamma_walls = true;
+    ppe_source(s, p, {1, 1}, n_start, missing_now, missing_start, with_walls);
+    const Real scale = 1000 / 1e-4;
+    // D = (4.9 - 4.0) + (1.1 - 1.2) = 0.8, corrected n0 - D = 4.2; error (4.0 + 1.2 - 5) / 5.
+    const Real change = 0.3 * 0.8 / 4.2, level = 0.1 * 0.2 / 5.0;
+    EXPECT_NEAR(fluid_only[0], scale * (change + level), 1e-6);
+    EXPECT_NEAR(fluid_only[1], scale * change, 1e-6) << "the wall particle: PND change only";
+    EXPECT_DOUBLE_EQ(with_walls[0], fluid_only[0]);
+    EXPECT_NEAR(with_walls[1], scale * (change + level), 1e-6);
+}
