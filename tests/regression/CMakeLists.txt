@@ -65,6 +65,16 @@ set_tests_properties(regression_spillway_hydrostatic PROPERTIES LABELS regressio
 add_test(NAME regression_spillway_steady COMMAND ${REGRESS_SPILLWAY} spillway_steady)
 set_tests_properties(regression_spillway_steady PROPERTIES LABELS full TIMEOUT 1800)
 
+# --- a uniform inviscid stream keeps its speed (cases/slide; tests/regression/regress_slide.py) ---
+set(REGRESS_SLIDE ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regress_slide.py
+    --exe $<TARGET_FILE:mpsflow_exe> --mpirun ${MPIEXEC_EXECUTABLE}
+    --work ${CMAKE_BINARY_DIR}/regression)
+add_test(NAME regression_slide_gamma_walls COMMAND ${REGRESS_SLIDE} slide_gamma_walls)
+set_tests_properties(regression_slide_gamma_walls PROPERTIES LABELS regression TIMEOUT 300)
+# The case as it is (without scheme.gamma_walls) brakes the stream: this one fails today.
+add_test(NAME regression_slide_case COMMAND ${REGRESS_SLIDE} slide_case)
+set_tests_properties(regression_slide_case PROPERTIES LABELS full TIMEOUT 300)
+
 # --- skipped stages (issue 7 item 4; tests/regression/regress_skips.py) -------------------------
 set(REGRESS_SKIPS ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regress_skips.py
     --exe $<TARGET_FILE:mpsflow_exe> --mpirun ${MPIEXEC_EXECUTABLE}
