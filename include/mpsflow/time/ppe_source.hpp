@@ -20,7 +20,10 @@
 // wall particle with its own column and fluid in front reads about n0 (bc/wall_columns.hpp),
 // and without the term its pressure answers only to how fast its PND changes. That brakes a
 // stream along the wall: on cases/slide the bed layer of an inviscid 1 m/s stream slows to
-// 0.35 U within 0.4 m without it and keeps 1.01 U with it (cases/slide/README.md).
+// 0.35 U within 0.4 m without it and keeps 1.01 U with it (cases/slide/README.md). A wall
+// particle at the water line has no fluid above it and reads below n0, which the term turns
+// into suction: the single-layer tank with pressures kept stops at 0.96 s with it (with the
+// clamp it runs); so far the option is for cases that clamp negative pressures.
 // The corrected denominator is floored at 0.1 n0: it reaches that only after a PND change of
 // 0.9 n0 within one step, far past any meaningful state, and it must not change sign.
 // The limit L keeps the density-invariance term what it is for, the correction of a slow
