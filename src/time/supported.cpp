@@ -33,6 +33,11 @@ void require_supported(const CaseConfig& c)
         throw InputError(c.file, "scheme.gamma",
                          "gamma is used by sources 'pnd-difference', 'tanaka-masunaga' and "
                          "'kondo-koshizuka' only");
+    // gamma_walls extends the pnd-difference source's density-invariance term to wall particles.
+    if (s.gamma_walls && (s.source != SourceScheme::pnd_difference || s.gamma <= 0))
+        throw InputError(c.file, "scheme.gamma_walls",
+                         "gamma_walls applies the density-invariance term of source "
+                         "'pnd-difference' to wall particles: it needs that source and gamma > 0");
 }
 
 } // namespace mpsflow

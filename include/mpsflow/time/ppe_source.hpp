@@ -11,7 +11,8 @@
 //       D_i = n*_i - n^t_i                (+ m*_i - m^t_i with scheme.missing_wall = all)
 //       b_i = alpha rho / dt^2 D_i / <n^t_i>_corrected,   <n^t_i>_corrected = n^t_i + (n0 - n*_i)
 //             (with the missing-wall terms when they are in D_i: n0 - D_i in both cases)
-//           + gamma rho / dt^2 E_L((n^t_i + m^t_i - n0) / n0)   on fluid particles only
+//           + gamma rho / dt^2 E_L((n^t_i + m^t_i - n0) / n0)   on fluid particles (and on
+//             wall particles with scheme.gamma_walls)
 //       E_L(e) = e clamped to [-L, L], L = scheme.gamma_limit (E_L(e) = e when L = 0)
 // The second line is the density-invariance term (in the spirit of Tanaka & Masunaga, eq. 18)
 // that pulls the PND back to n0, with the missing wall rows added (METHOD.md section 6); by

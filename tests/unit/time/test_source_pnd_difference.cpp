@@ -1,7 +1,10 @@
 // The PND-difference source's density-invariance term and its limit (time/ppe_source.hpp).
 #include <gtest/gtest.h>
 
+#include "mpsflow/core/error.hpp"
+#include "mpsflow/io/case.hpp"
 #include "mpsflow/time/ppe_source.hpp"
+#include "mpsflow/time/supported.hpp"
 #include "source_fixture.hpp"
 
 using namespace mpsflow;
@@ -80,4 +83,28 @@ TEST(SourcePndDifference, GammaWallsAddsTheDensityInvarianceTermToWallParticles)
     EXPECT_NEAR(fluid_only[1], scale * change, 1e-6) << "the wall particle: PND change only";
     EXPECT_DOUBLE_EQ(with_walls[0], fluid_only[0]);
     EXPECT_NEAR(with_walls[1], scale * (change + level), 1e-6);
+}
+
+TEST(SourcePndDifference, GammaWallsRefusedWithoutTheTermItExtends)
+{
+    CaseConfig c;
+    c.file = "case.yaml";
+    c.scheme = scheme_preset("single-layer");
+    c.scheme.gamma_walls = true;
+    EXPECT_NO_THROW(require_supported(c));
+    for (int variant = 0; variant < 2; ++variant) {
+        CaseConfig bad = c;
+        if (variant == 0) {
+            bad.scheme.source = SourceScheme::pnd;
+            bad.scheme.gamma = 0;
+        } else {
+            bad.scheme.gamma = 0;
+        }
+        try {
+            require_supported(bad);
+            ADD_FAILURE() << "gamma_walls accepted in variant " << variant;
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.key(), "scheme.gamma_walls");
+        }
+    }
 }
