@@ -55,8 +55,12 @@ std::size_t ppe_source(const SourceParams& s, const Particles& p,
             const Kind kind = p.kind[static_cast<std::size_t>(i)];
             if ((kind == Kind::fluid || (s.gamma_walls && kind == Kind::wall)) && s.gamma > 0) {
                 bool hit = false;
-                b += s.gamma *
-                     density_error(n_t + entry(missing_start, i), s.n0, s.gamma_limit, &hit);
+                const Real e =
+                    density_error(n_t + entry(missing_start, i), s.n0, s.gamma_limit, &hit);
+                // A wall particle beyond the limit has no full neighbourhood (the water line):
+                // its error is not a density error, and the term would suck fluid onto it.
+                if (kind == Kind::fluid || !hit)
+                    b += s.gamma * e;
                 limited += hit;
             }
         }

@@ -8,7 +8,7 @@ Checks:
                      at x = 0.25 m (the water there came from the inlet 0.25 m upstream) the bed
                      layer within 3 % of U and every layer of the 10 within 5 %, the discharge
                      at x = 0.45 m within 3 % of the inflow. Measured 2026-12-25 (this window):
-                     bed layer 1.016 U, layers 1.006-1.025 U, discharge 1.005 of the inflow.
+                     bed layer 1.016 U, layers 1.006-1.020 U, discharge 1.006 of the inflow.
   slide_case         (label full) the case as it is, the same test: FAILS today (the
                      PND-difference source without gamma_walls brakes the stream; measured
                      2026-12-25: bed layer 0.544 U, top layer 0.964 U, discharge 0.823 of the

@@ -12,7 +12,7 @@
 //       b_i = alpha rho / dt^2 D_i / <n^t_i>_corrected,   <n^t_i>_corrected = n^t_i + (n0 - n*_i)
 //             (with the missing-wall terms when they are in D_i: n0 - D_i in both cases)
 //           + gamma rho / dt^2 E_L((n^t_i + m^t_i - n0) / n0)   on fluid particles (and on
-//             wall particles with scheme.gamma_walls)
+//             wall particles with scheme.gamma_walls, those within the limit L only)
 //       E_L(e) = e clamped to [-L, L], L = scheme.gamma_limit (E_L(e) = e when L = 0)
 // The second line is the density-invariance term (in the spirit of Tanaka & Masunaga, eq. 18)
 // that pulls the PND back to n0, with the missing wall rows added (METHOD.md section 6); by
@@ -22,9 +22,10 @@
 // and without the term its pressure answers only to how fast its PND changes. That brakes a
 // stream along the wall: on cases/slide the bed layer of an inviscid 1 m/s stream slows to
 // 0.35 U within 0.4 m without it and keeps 1.01 U with it (cases/slide/README.md). A wall
-// particle at the water line has no fluid above it and reads below n0, which the term turns
-// into suction: the single-layer tank with pressures kept stops at 0.96 s with it (with the
-// clamp it runs); so far the option is for cases that clamp negative pressures.
+// particle whose error is beyond gamma_limit is left out: at the water line it has no fluid
+// above it and reads far below n0, which the term turned into suction (the single-layer tank
+// with pressures kept stopped at 0.96 s when every wall particle got it). With gamma_limit 0
+// every wall particle gets the term.
 // The corrected denominator is floored at 0.1 n0: it reaches that only after a PND change of
 // 0.9 n0 within one step, far past any meaningful state, and it must not change sign.
 // The limit L keeps the density-invariance term what it is for, the correction of a slow

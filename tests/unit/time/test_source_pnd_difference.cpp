@@ -108,3 +108,35 @@ TEST(SourcePndDifference, GammaWallsRefusedWithoutTheTermItExtends)
         }
     }
 }
+
+TEST(SourcePndDifference, GammaWallsLeavesOutWallParticlesBeyondTheLimit)
+{
+    // With gamma_limit 0.05: a wall particle 4 % below n0 gets the term, one 20 % below (a
+    // water-line wall particle, fluid on one side only) does not; a fluid particle 20 % below
+    // gets the limited term.
+    Particles p = make_particles({v(0, 0), v(5, 0), v(10, 0)}, {v(0, 0), v(0, 0), v(0, 0)},
+                                 {Kind::wall, Kind::wall, Kind::fluid});
+    p.pnd = {4.8, 3.8, 3.8};                          // n*
+    const std::vector<Real> n_start{3.8, 3.0, 3.0};   // n^t
+    const std::vector<Real> missing{1.0, 1.0, 1.0};   // the same at both times
+    SourceParams s;
+    s.source = SourceScheme::pnd_difference;
+    s.rho = 1000;
+    s.dt = 0.01;
+    s.n0 = 5.0;
+    s.relaxation = 0.3;
+    s.gamma = 0.1;
+    s.gamma_limit = 0.05;
+    s.gamma_walls = true;
+    s.missing_in_difference = true;
+    std::vector<Real> rhs;
+    EXPECT_EQ(ppe_source(s, p, {1, 1, 1}, n_start, missing, missing, rhs), 2u)
+        << "the two particles 20 % below n0 hit the limit";
+    const Real scale = 1000 / 1e-4;
+    // particle 0: D = 1.0, n0 - D = 4.0, error (3.8 + 1 - 5) / 5 = -0.04, within the limit.
+    EXPECT_NEAR(rhs[0], scale * (0.3 * 1.0 / 4.0 + 0.1 * -0.04), 1e-6);
+    // particle 1: D = 0.8, n0 - D = 4.2, error (3 + 1 - 5) / 5 = -0.2: beyond, a wall, left out.
+    EXPECT_NEAR(rhs[1], scale * 0.3 * 0.8 / 4.2, 1e-6);
+    // particle 2: the same PNDs as 1 but fluid: the limited term.
+    EXPECT_NEAR(rhs[2], scale * (0.3 * 0.8 / 4.2 + 0.1 * -0.05), 1e-6);
+}
