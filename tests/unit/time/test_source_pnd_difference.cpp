@@ -54,6 +54,25 @@ TEST(SourcePndDifference, GammaLimitBoundsOnlyTheDensityInvarianceTerm)
     EXPECT_DOUBLE_EQ(limited_rhs[1], free_rhs[1]);
 }
 
+namespace {
+
+/// The pnd-difference source of the gamma_walls tests: rho 1000, dt 0.01 (scale 1e7), n0 5,
+/// alpha 0.3, gamma 0.1, the missing wall in the PND change; no limit, gamma_walls off.
+SourceParams wall_test_params()
+{
+    SourceParams s;
+    s.source = SourceScheme::pnd_difference;
+    s.rho = 1000;
+    s.dt = 0.01;
+    s.n0 = 5.0;
+    s.relaxation = 0.3;
+    s.gamma = 0.1;
+    s.missing_in_difference = true;
+    return s;
+}
+
+} // namespace
+
 TEST(SourcePndDifference, GammaWallsAddsTheDensityInvarianceTermToWallParticles)
 {
     // A fluid and a wall particle with the same PNDs and missing-wall PNDs: without
@@ -64,14 +83,7 @@ TEST(SourcePndDifference, GammaWallsAddsTheDensityInvarianceTermToWallParticles)
     p.pnd = {4.9, 4.9};                          // n*
     const std::vector<Real> n_start{4.0, 4.0};   // n^t
     const std::vector<Real> missing_start{1.2, 1.2}, missing_now{1.1, 1.1};
-    SourceParams s;
-    s.source = SourceScheme::pnd_difference;
-    s.rho = 1000;
-    s.dt = 0.01;
-    s.n0 = 5.0;
-    s.relaxation = 0.3;
-    s.gamma = 0.1;
-    s.missing_in_difference = true;
+    SourceParams s = wall_test_params();
     std::vector<Real> fluid_only, with_walls;
     ppe_source(s, p, {1, 1}, n_start, missing_now, missing_start, fluid_only);
     s.gamma_walls = true;
@@ -119,16 +131,9 @@ TEST(SourcePndDifference, GammaWallsLeavesOutWallParticlesBeyondTheLimit)
     p.pnd = {4.8, 3.8, 3.8};                          // n*
     const std::vector<Real> n_start{3.8, 3.0, 3.0};   // n^t
     const std::vector<Real> missing{1.0, 1.0, 1.0};   // the same at both times
-    SourceParams s;
-    s.source = SourceScheme::pnd_difference;
-    s.rho = 1000;
-    s.dt = 0.01;
-    s.n0 = 5.0;
-    s.relaxation = 0.3;
-    s.gamma = 0.1;
+    SourceParams s = wall_test_params();
     s.gamma_limit = 0.05;
     s.gamma_walls = true;
-    s.missing_in_difference = true;
     std::vector<Real> rhs;
     EXPECT_EQ(ppe_source(s, p, {1, 1, 1}, n_start, missing, missing, rhs), 2u)
         << "the two particles 20 % below n0 hit the limit";
