@@ -18,8 +18,8 @@ one does depend on the load. With --trace the interposer also records every coll
 wait in call order; the k-th call of a kind on one rank is the k-th on the others, and the
 smallest of their times is what it costs the rank that arrives last. `mpi_s_per_step_paired`
 sums those minima per step: the communication itself, without the waiting. A kind whose call
-counts differ between ranks cannot be paired (`unpaired_kinds` names them: rank 0's receives
-of what it records, for instance) and is counted whole at the largest rank's time, waiting
+counts differ between ranks cannot be paired (`unpaired_kinds` names them: at 1e6 on 2 ranks
+hypre's and PETSc's MPI_Send / MPI_Recv / MPI_Wait, and MPI_Bcast in the set-up) and is counted whole at the largest rank's time, waiting
 included (`mpi_s_per_step_unpaired`); `mpi_s_per_step_unwaited` is the sum of the two and
 `mpi_share_unwaited` its share of the step, an upper bound on what communication costs that
 excludes the waiting in every call that can be paired.

@@ -15,6 +15,7 @@ import glob
 import json
 import os
 
+import h5py
 import numpy as np
 import yaml
 
@@ -37,7 +38,6 @@ def profile(run, window, stations, layers):
     sums = {}
     frames = 0
     for path in sorted(glob.glob(os.path.join(run, 'particles_*.h5'))):
-        import h5py
         with h5py.File(path, 'r') as h:
             t = float(h.attrs['time'])
             if not t0 <= t <= t1:

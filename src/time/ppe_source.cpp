@@ -58,10 +58,14 @@ std::size_t ppe_source(const SourceParams& s, const Particles& p,
                 const Real e =
                     density_error(n_t + entry(missing_start, i), s.n0, s.gamma_limit, &hit);
                 // A wall particle beyond the limit has no full neighbourhood (the water line):
-                // its error is not a density error, and the term would suck fluid onto it.
-                if (kind == Kind::fluid || !hit)
+                // its error is not a density error, and the term would suck fluid onto it. It
+                // is left out, not limited, so it is not counted as limited either.
+                if (kind == Kind::fluid) {
                     b += s.gamma * e;
-                limited += hit;
+                    limited += hit;
+                } else if (!hit) {
+                    b += s.gamma * e;
+                }
             }
         }
         rhs[static_cast<std::size_t>(i)] = scale * b;

@@ -135,8 +135,8 @@ TEST(SourcePndDifference, GammaWallsLeavesOutWallParticlesBeyondTheLimit)
     s.gamma_limit = 0.05;
     s.gamma_walls = true;
     std::vector<Real> rhs;
-    EXPECT_EQ(ppe_source(s, p, {1, 1, 1}, n_start, missing, missing, rhs), 2u)
-        << "the two particles 20 % below n0 hit the limit";
+    EXPECT_EQ(ppe_source(s, p, {1, 1, 1}, n_start, missing, missing, rhs), 1u)
+        << "only the fluid particle 20 % below n0 is limited; the wall one is left out";
     const Real scale = 1000 / 1e-4;
     // particle 0: D = 1.0, n0 - D = 4.0, error (3.8 + 1 - 5) / 5 = -0.04, within the limit.
     EXPECT_NEAR(rhs[0], scale * (0.3 * 1.0 / 4.0 + 0.1 * -0.04), 1e-6);
