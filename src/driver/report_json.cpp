@@ -25,6 +25,7 @@ nlohmann::json scheme_json(const SchemeConfig& s)
     j["gamma"] = s.gamma;
     j["gamma_limit"] = s.gamma_limit;
     j["gamma_walls"] = s.gamma_walls;
+    j["gamma_surface"] = s.gamma_surface;
     j["gradient"] = to_string(s.gradient);
     j["xsph_eps"] = s.xsph_eps;
     j["compressibility"] = s.compressibility;

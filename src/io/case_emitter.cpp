@@ -94,6 +94,7 @@ void write_scheme(Writer& w, const SchemeConfig& s)
     w.real("gamma", s.gamma);
     w.real("gamma_limit", s.gamma_limit);
     w.boolean("gamma_walls", s.gamma_walls);
+    w.boolean("gamma_surface", s.gamma_surface);
     w.text("gradient", to_string(s.gradient));
     w.real("xsph_eps", s.xsph_eps);
     w.real("xsph_speed", s.xsph_speed);

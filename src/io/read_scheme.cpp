@@ -67,6 +67,8 @@ void apply_overrides(const MapReader& m, SchemeConfig& s)
     real("gamma_limit", s.gamma_limit);
     if (m.has("gamma_walls"))
         s.gamma_walls = m.boolean("gamma_walls");
+    if (m.has("gamma_surface"))
+        s.gamma_surface = m.boolean("gamma_surface");
     set_choice(m, "gradient", s.gradient, {GradientScheme::original, GradientScheme::conservative});
     real("xsph_eps", s.xsph_eps);
     real("xsph_speed", s.xsph_speed);

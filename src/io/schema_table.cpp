@@ -135,6 +135,9 @@ void declare_scheme(std::vector<D>& v)
         .in(ge(0));
     comp("gamma_walls", T::boolean, "",
          "pnd-difference: apply the gamma term to wall particles too");
+    comp("gamma_surface", T::boolean, "",
+         "pnd-difference: apply the gamma term to fluid particles within r_e of the free "
+         "surface too");
     comp("gradient", T::choice, "", "pressure gradient form")
         .one_of(names({GradientScheme::original, GradientScheme::conservative}));
     comp("xsph_eps", T::real, "", "XSPH-like velocity smoothing epsilon; 0 = off").in(closed(0, 1));

@@ -53,7 +53,12 @@ std::size_t ppe_source(const SourceParams& s, const Particles& p,
             const Real corrected = std::max(s.n0 - change, 0.1 * s.n0);
             b = s.relaxation * change / corrected;
             const Kind kind = p.kind[static_cast<std::size_t>(i)];
-            if ((kind == Kind::fluid || (s.gamma_walls && kind == Kind::wall)) && s.gamma > 0) {
+            // Next to the free surface the PND lacks the fluid beyond it; with gamma_surface
+            // false that deficit is not read as expansion (bc/near_surface.hpp).
+            const bool by_surface = kind == Kind::fluid && s.near_surface &&
+                                    (*s.near_surface)[static_cast<std::size_t>(i)];
+            if ((kind == Kind::fluid || (s.gamma_walls && kind == Kind::wall)) && s.gamma > 0 &&
+                !by_surface) {
                 bool hit = false;
                 const Real e =
                     density_error(n_t + entry(missing_start, i), s.n0, s.gamma_limit, &hit);

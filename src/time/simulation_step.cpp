@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "mpsflow/bc/free_surface.hpp"
+#include "mpsflow/bc/near_surface.hpp"
 #include "mpsflow/bc/inlet.hpp"
 #include "mpsflow/bc/wall_activity.hpp"
 #include "mpsflow/bc/wall_columns.hpp"
@@ -306,6 +307,10 @@ bool Simulation::solve_pressure(Real dt, StepReport& report)
         src.gamma_limit = config_.scheme.gamma_limit;
         src.gamma_walls = config_.scheme.gamma_walls;
         src.missing_in_difference = missing_everywhere();
+        if (!config_.scheme.gamma_surface && src.source == SourceScheme::pnd_difference) {
+            mark_near_surface(neighbors_, particles_, near_surface_);
+            src.near_surface = &near_surface_;
+        }
         static const std::vector<Real> none;
         if (!is_literature_source(src.source))
             gamma_limited_ += ppe_source(src, particles_, active, pnd_start_, single_layer_ ? missing_ : none,

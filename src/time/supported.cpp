@@ -38,6 +38,12 @@ void require_supported(const CaseConfig& c)
         throw InputError(c.file, "scheme.gamma_walls",
                          "gamma_walls applies the density-invariance term of source "
                          "'pnd-difference' to wall particles: it needs that source and gamma > 0");
+    // gamma_surface false leaves fluid particles out of that same term.
+    if (!s.gamma_surface && (s.source != SourceScheme::pnd_difference || s.gamma <= 0))
+        throw InputError(c.file, "scheme.gamma_surface",
+                         "gamma_surface false leaves the fluid particles next to the free surface "
+                         "out of the density-invariance term of source 'pnd-difference': it needs "
+                         "that source and gamma > 0");
 }
 
 } // namespace mpsflow

@@ -50,6 +50,10 @@ struct SchemeConfig {
     /// pnd-difference: apply the density-invariance term to wall particles too (with their
     /// missing-wall PND), not only to fluid ones (time/ppe_source.hpp)
     bool gamma_walls = false;
+    /// pnd-difference: apply the density-invariance term to fluid particles with a free-surface
+    /// particle within r_e too; false leaves them out (their PND lacks the fluid beyond the
+    /// surface, which the term would read as expansion: time/ppe_source.hpp)
+    bool gamma_surface = true;
     GradientScheme gradient = GradientScheme::original;
     Real xsph_eps = 0.0;
     /// XSPH on slow fluid only: pair weight (f_i + f_j) / 2, f = max(0, 1 - |u| / xsph_speed)

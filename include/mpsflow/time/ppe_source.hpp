@@ -12,7 +12,8 @@
 //       b_i = alpha rho / dt^2 D_i / <n^t_i>_corrected,   <n^t_i>_corrected = n^t_i + (n0 - n*_i)
 //             (with the missing-wall terms when they are in D_i: n0 - D_i in both cases)
 //           + gamma rho / dt^2 E_L((n^t_i + m^t_i - n0) / n0)   on fluid particles (and on
-//             wall particles with scheme.gamma_walls, those within the limit L only)
+//             wall particles with scheme.gamma_walls, those within the limit L only; with
+//             scheme.gamma_surface false, not on fluid particles next to the free surface)
 //       E_L(e) = e clamped to [-L, L], L = scheme.gamma_limit (E_L(e) = e when L = 0)
 // The second line is the density-invariance term (in the spirit of Tanaka & Masunaga, eq. 18)
 // that pulls the PND back to n0, with the missing wall rows added (METHOD.md section 6); by
@@ -26,6 +27,12 @@
 // above it and reads far below n0, which the term turned into suction (the single-layer tank
 // with pressures kept stopped at 0.96 s when every wall particle got it). With gamma_limit 0
 // every wall particle gets the term.
+// With scheme.gamma_surface false the fluid particles with a free-surface particle within r_e
+// (bc/near_surface.hpp) get no density-invariance term: their PND lacks the fluid beyond the
+// surface, 1 % below n0 on average one row down, and gamma rho / dt^2 turns that into a suction
+// of a few rho g l0 under every free surface. In a thin jet that is all the jet: on
+// cases/spillway at Hd/l0 = 10 with pressures kept the crest read -0.26 to -0.58 rho g Hd with
+// the term there and -0.16 to +0.11 without it (x = -0.1 to 2 Hd; cases/spillway/README.md).
 // The corrected denominator is floored at 0.1 n0: it reaches that only after a PND change of
 // 0.9 n0 within one step, far past any meaningful state, and it must not change sign.
 // The limit L keeps the density-invariance term what it is for, the correction of a slow
@@ -49,6 +56,9 @@ struct SourceParams {
     Real gamma_limit = 0;               ///< 0 = no limit
     bool gamma_walls = false;           ///< the gamma term on wall particles too
     bool missing_in_difference = false; ///< scheme.missing_wall == all
+    /// If given (scheme.gamma_surface false): fluid particles i with (*near_surface)[i] != 0, a
+    /// free-surface particle within r_e (bc/near_surface.hpp), get no gamma term
+    const std::vector<std::uint8_t>* near_surface = nullptr;
 };
 
 /// The relative PND error (n - n0) / n0 the density-invariance term corrects: clamped to

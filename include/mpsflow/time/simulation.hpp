@@ -224,6 +224,7 @@ class Simulation {
     std::vector<Real> pressure_owned_;
     std::vector<Real> pnd_start_;                         ///< n^t (owned)
     std::vector<Real> missing_start_, missing_lap_start_; ///< missing-wall PND at r^n (owned)
+    std::vector<std::uint8_t> near_surface_;   ///< owned: a free-surface particle within r_e
     std::vector<Real> missing_, missing_lap_;             ///< missing-wall PND at r* (owned)
     std::vector<VecD> smooth_scratch_;
     PndHistory pnd_history_;            ///< N^{k-1} for kondo-koshizuka

@@ -145,3 +145,46 @@ TEST(SourcePndDifference, GammaWallsLeavesOutWallParticlesBeyondTheLimit)
     // particle 2: the same PNDs as 1 but fluid: the limited term.
     EXPECT_NEAR(rhs[2], scale * (0.3 * 0.8 / 4.2 + 0.1 * -0.05), 1e-6);
 }
+
+TEST(SourcePndDifference, GammaSurfaceFalseLeavesOutFluidNextToTheSurface)
+{
+    // Two fluid particles with the same PNDs, 2 % below n0 at the start; the second has a
+    // free-surface particle within r_e. Without a near-surface mask both get the gamma term;
+    // with it only the first, and the second keeps its PND-change term.
+    Particles p = make_particles({v(0, 0), v(5, 0)}, {v(0, 0), v(0, 0)},
+                                 {Kind::fluid, Kind::fluid});
+    p.pnd = {5.0, 5.0};                          // n*
+    const std::vector<Real> n_start{4.9, 4.9};   // n^t
+    const std::vector<Real> none;
+    SourceParams s = wall_test_params();
+    s.missing_in_difference = false;
+    std::vector<Real> all, masked;
+    ppe_source(s, p, {1, 1}, n_start, none, none, all);
+    const std::vector<std::uint8_t> near{0, 1};
+    s.near_surface = &near;
+    ppe_source(s, p, {1, 1}, n_start, none, none, masked);
+    const Real scale = 1000 / 1e-4;
+    // D = 0.1, corrected n0 - D = 4.9; error (4.9 - 5) / 5 = -0.02.
+    const Real change = 0.3 * 0.1 / 4.9, level = 0.1 * -0.02;
+    EXPECT_NEAR(all[0], scale * (change + level), 1e-6);
+    EXPECT_NEAR(all[1], scale * (change + level), 1e-6);
+    EXPECT_DOUBLE_EQ(masked[0], all[0]);
+    EXPECT_NEAR(masked[1], scale * change, 1e-6) << "next to the surface: PND change only";
+}
+
+TEST(SourcePndDifference, GammaSurfaceFalseRefusedWithoutTheTerm)
+{
+    CaseConfig c;
+    c.file = "case.yaml";
+    c.scheme = scheme_preset("single-layer");
+    c.scheme.gamma_surface = false;
+    EXPECT_NO_THROW(require_supported(c));
+    CaseConfig bad = c;
+    bad.scheme.gamma = 0;
+    try {
+        require_supported(bad);
+        ADD_FAILURE() << "gamma_surface false accepted with gamma 0";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.key(), "scheme.gamma_surface");
+    }
+}
