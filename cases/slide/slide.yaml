@@ -3,7 +3,10 @@
 # Without viscosity and with a hydrostatic pressure the uniform stream is an exact steady
 # solution: every layer must keep the inflow speed. A layer that slows down is friction made
 # by the scheme. The scheme is the spillway's (cases/spillway/spillway.yaml; the same speed,
-# about 1 m/s, as the flow over the crest), with the viscosity off.
+# about 1 m/s, as the flow over the crest), with the viscosity off. Since 2026-12-25 (session
+# 14) that includes gamma_walls, gamma_surface false and negative pressures kept; the case of
+# that morning (clamp, the other two at their defaults) braked the bed layer to 0.35 U
+# (cases/slide/README.md).
 name: slide
 spacing: 0.002              # depth / l0 = 10
 physics:
@@ -17,7 +20,9 @@ scheme:
   collision: 0.2
   relaxation: 0.3
   pressure_blend: 0.8
-  negative_pressure: clamp
+  gamma_walls: true
+  gamma_surface: false
+  negative_pressure: keep
 time:
   end: 1.0
   courant: 0.2

@@ -19,8 +19,10 @@ physics:
   viscosity: 1.0e-6
   gravity: [0.0, -9.81]
 scheme:
-  # The single-layer preset without its XSPH, with collisions and a smaller relaxation
-  # (cases/spillway/README.md, "Measured 2026-12-24"):
+  # The single-layer preset without its XSPH, with collisions, a smaller relaxation, the
+  # density-invariance term on the wall particles too and not next to the free surface, and
+  # negative pressures kept
+  # (cases/spillway/README.md, "Measured 2026-12-24" and "The suction under the free surface"):
   # - xsph_eps 0: the preset's XSPH (0.05) raises the reservoir's level for the same discharge
   #   and gives C = 1.66-1.77 instead of 2.01-2.03 (Hd/l0 = 10-15);
   # - collision 0.2 keeps the toe jet together without it (it blows up at 0.5 s otherwise);
@@ -29,19 +31,25 @@ scheme:
   #   0.5, and at Hd/l0 = 20 from 2.5 s on with 0.3 alone; blending the solved pressure with
   #   the last step's damps that alternation (0.5 damps it more but rings after the start:
   #   -32 % at the t = 0.01 s hydrostatic check);
-  # - negative_pressure clamp: with pressures kept the nappe is sucked onto the crest (-0.18 to
-  #   -0.59 rho g Hd along it at Hd/l0 = 10-20, where the WES shape gives about 0; C 2.333,
-  #   2.311, 2.133 at Hd/l0 = 10, 15, 20). Since the collisions it no longer blows up at the toe
-  #   (measured 2026-12-25, docs/validation.md "Pressures kept, with the case's scheme").
+  # - gamma_walls true: without the density-invariance term on the wall particles the
+  #   PND-difference source brakes the layer along the wall (cases/slide: 0.35 U at the bed);
+  # - gamma_surface false and negative_pressure keep: the density-invariance term read the PND
+  #   deficit of the rows next to the free surface as expansion and sucked them down; in the
+  #   thin nappe that was all of it (-0.18 to -0.59 rho g Hd along the crest with pressures
+  #   kept). Without the term there, clamping only dilates the nappe and lowers C (2.044
+  #   against 2.089 at Hd/l0 = 10).
   # The reservoir's pressure then carries a global mode of 8-12 % rms at 10-100 Hz (right in
-  # the time mean); --set scheme.xsph_eps=0.005 brings it to 3 % at C 5 % lower.
+  # the time mean); --set scheme.xsph_eps=0.005 brings it to 3 % at C 5 % lower (measured with
+  # the scheme of 2026-12-24).
   preset: single-layer
   kernel: wendland
   xsph_eps: 0.0
   collision: 0.2
   relaxation: 0.3
   pressure_blend: 0.8
-  negative_pressure: clamp
+  gamma_walls: true
+  gamma_surface: false
+  negative_pressure: keep
 time:
   end: 4.0
   courant: 0.2

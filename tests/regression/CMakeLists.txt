@@ -61,19 +61,19 @@ set_tests_properties(regression_spillway_summary PROPERTIES LABELS regression TI
                      PROCESSORS 2)
 add_test(NAME regression_spillway_hydrostatic COMMAND ${REGRESS_SPILLWAY} spillway_hydrostatic)
 set_tests_properties(regression_spillway_hydrostatic PROPERTIES LABELS regression TIMEOUT 300)
-# Issue 5's steady-state targets at Hd/l0 = 10 (about 5 min; C and the crest pressure fail today).
+# Issue 5's steady-state targets at Hd/l0 = 10 (about 5 min) and 20 (35-45 min, the issue's
+# resolution); C and the crest pressure fail today at both, at 20 by a hair.
 add_test(NAME regression_spillway_steady COMMAND ${REGRESS_SPILLWAY} spillway_steady)
 set_tests_properties(regression_spillway_steady PROPERTIES LABELS full TIMEOUT 1800)
+add_test(NAME regression_spillway_steady_fine COMMAND ${REGRESS_SPILLWAY} spillway_steady_fine)
+set_tests_properties(regression_spillway_steady_fine PROPERTIES LABELS full TIMEOUT 5400)
 
 # --- a uniform inviscid stream keeps its speed (cases/slide; tests/regression/regress_slide.py) ---
 set(REGRESS_SLIDE ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regress_slide.py
     --exe $<TARGET_FILE:mpsflow_exe> --mpirun ${MPIEXEC_EXECUTABLE}
     --work ${CMAKE_BINARY_DIR}/regression)
-add_test(NAME regression_slide_gamma_walls COMMAND ${REGRESS_SLIDE} slide_gamma_walls)
-set_tests_properties(regression_slide_gamma_walls PROPERTIES LABELS regression TIMEOUT 300)
-# The case as it is (without scheme.gamma_walls) brakes the stream: this one fails today.
 add_test(NAME regression_slide_case COMMAND ${REGRESS_SLIDE} slide_case)
-set_tests_properties(regression_slide_case PROPERTIES LABELS full TIMEOUT 300)
+set_tests_properties(regression_slide_case PROPERTIES LABELS regression TIMEOUT 300)
 
 # --- skipped stages (issue 7 item 4; tests/regression/regress_skips.py) -------------------------
 set(REGRESS_SKIPS ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regress_skips.py

@@ -4,15 +4,13 @@ its inflow speed U at every height (cases/slide/README.md). Same harness as regr
     regress_slide.py --exe build/mpsflow --mpirun mpirun --work DIR CHECK
 
 Checks:
-  slide_gamma_walls  the case with scheme.gamma_walls: true to 0.6 s, frames over [0.4, 0.6] s:
-                     at x = 0.25 m (the water there came from the inlet 0.25 m upstream) the bed
-                     layer within 3 % of U and every layer of the 10 within 5 %, the discharge
-                     at x = 0.45 m within 3 % of the inflow. Measured 2026-12-25 (this window):
-                     bed layer 1.016 U, layers 1.006-1.020 U, discharge 1.006 of the inflow.
-  slide_case         (label full) the case as it is, the same test: FAILS today (the
-                     PND-difference source without gamma_walls brakes the stream; measured
-                     2026-12-25: bed layer 0.544 U, top layer 0.964 U, discharge 0.823 of the
-                     inflow; cases/slide/README.md).
+  slide_case         the case as it is (the spillway's scheme since 2026-12-25: gamma_walls,
+                     gamma_surface false, pressures kept) to 0.6 s, frames over
+                     [0.4, 0.6] s: at x = 0.25 m (the water there came from the inlet 0.25 m
+                     upstream) the bed layer within 3 % of U and every layer of the 10 within
+                     5 %, the discharge at x = 0.45 m within 3 % of the inflow. The case of the
+                     morning of 2026-12-25 (no gamma_walls, clamp) failed it: bed layer 0.544 U,
+                     discharge 0.823 of the inflow (cases/slide/README.md).
 The references are the exact solution (u = U, the discharge U h), not figures of a run; the
 tolerances allow the 1-3 % the stream runs fast or thins while it settles.
 """
@@ -48,10 +46,6 @@ def stream_kept(args, name, sets):
         rows = [r for r in csv.DictReader(f) if WINDOW[0] <= float(r['time']) <= WINDOW[1]]
     ratio = np.mean([float(r['q_out']) for r in rows]) / np.mean([float(r['q_in']) for r in rows])
     R.check(abs(ratio - 1) < 0.03, 'discharge at x = 0.45 m %.3f of the inflow (within 3 %%)' % ratio)
-
-
-def slide_gamma_walls(args):
-    stream_kept(args, 'slide_gamma_walls', ['scheme.gamma_walls=true'])
 
 
 def slide_case(args):

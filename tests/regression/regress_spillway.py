@@ -21,10 +21,13 @@ Checks:
                     over [3, 4] s against the physical references of issue 5: outlet
                     discharge within 3 % of the inflow, no penetrations, C within 5 % of the WES
                     design-head value 2.225 m^0.5/s and |p| < 0.1 rho g Hd at the crest points
-                    x/Hd >= 0. The last two FAIL today (2026-12-24: C = 2.011, -9.6 %; apex
-                    0.175 rho g Hd; docs/validation.md "Ogee spillway"); issue 5 asks for them
-                    at Hd/l0 >= 20, which took 41 min here beside another run, so this test
-                    runs the coarsest resolution of the study.
+                    x/Hd >= 0. The last two FAIL today (2026-12-25, the case since session 14:
+                    C = 2.089, -6.1 %; crest down to -0.21 rho g Hd at x = 1.5 Hd;
+                    docs/validation.md "Ogee spillway"): issue 5 asks for them at
+                    Hd/l0 >= 20, which is spillway_steady_fine.
+  spillway_steady_fine  (label full, about 35-45 min) the same at Hd/l0 = 20, the resolution
+                    issue 5's targets are stated at. FAILS today by a hair (2026-12-25: C =
+                    2.112, -5.1 %; crest -0.101 rho g Hd at x = 1.5 Hd).
 
 Tolerance. The two implementations do the same arithmetic, but the script reads probes.csv,
 which holds 9 significant digits (each value within 5e-10 relative of the solver's). The means
@@ -126,10 +129,11 @@ def spillway_hydrostatic(args):
             '(|error| <= 2 %%)' % (m['hydrostatic_t'], 100 * err))
 
 
-def spillway_steady(args):
-    out = os.path.join(args.work, 'spillway_steady')
+def steady_targets(args, name, sets):
+    """The case with `sets` to 4 s, issue 5's steady targets over [3, 4] s."""
+    out = os.path.join(args.work, name)
     R.run(args, args.exe, out=out, extra=['run', R.case('spillway')],
-          sets=['time.end=4.0', 'output.interval=1.0'])
+          sets=['time.end=4.0', 'output.interval=1.0'] + sets)
     m = measures(out, (3.0, 4.0))
     R.check(abs(m['q_outlet_over_q_in'] - 1) <= 0.03,
             'outlet / inflow discharge over [3, 4] s: %.4f (within 3 %%)' % m['q_outlet_over_q_in'])
@@ -142,6 +146,15 @@ def spillway_steady(args):
     R.check(max(abs(v) for v in downstream) < 0.1,
             'crest pressure at x/Hd >= 0: max |p| / (rho g Hd) = %.3f (< 0.1)'
             % max(abs(v) for v in downstream))
+
+
+def spillway_steady(args):
+    steady_targets(args, 'spillway_steady', [])
+
+
+def spillway_steady_fine(args):
+    steady_targets(args, 'spillway_steady_fine',
+                   ['spacing=%.17g' % (HD / 20), 'geometry.walls[0].params.row_offset=%.17g' % (HD / 40)])
 
 
 if __name__ == '__main__':

@@ -172,6 +172,29 @@ TEST(SourcePndDifference, GammaSurfaceFalseLeavesOutFluidNextToTheSurface)
     EXPECT_NEAR(masked[1], scale * change, 1e-6) << "next to the surface: PND change only";
 }
 
+TEST(SourcePndDifference, GammaSurfaceFalseLeavesOutBothSignsNextToTheSurface)
+{
+    // Next to the surface the term is left out whatever the sign of the error: a PND 2 % above
+    // n0 gets no term either (leaving out only the deficits would turn the noise of the
+    // near-surface PND into a mean push outwards: on cases/spillway at Hd/l0 = 10 that form
+    // raised the head from 1.041 to 1.058 Hd, C 2.018 against 2.089).
+    Particles p = make_particles({v(0, 0), v(5, 0)}, {v(0, 0), v(0, 0)},
+                                 {Kind::fluid, Kind::fluid});
+    p.pnd = {5.2, 5.0};                          // n*
+    const std::vector<Real> n_start{5.1, 4.9};   // n^t: +2 % and -2 %
+    const std::vector<Real> none;
+    SourceParams s = wall_test_params();
+    s.missing_in_difference = false;
+    const std::vector<std::uint8_t> near{1, 1};
+    s.near_surface = &near;
+    std::vector<Real> rhs;
+    ppe_source(s, p, {1, 1}, n_start, none, none, rhs);
+    const Real scale = 1000 / 1e-4;
+    // D = 0.1 for both, corrected n0 - D = 4.9: the PND-change term only.
+    EXPECT_NEAR(rhs[0], scale * 0.3 * 0.1 / 4.9, 1e-6) << "compressed, next to the surface";
+    EXPECT_NEAR(rhs[1], scale * 0.3 * 0.1 / 4.9, 1e-6) << "below n0, next to the surface";
+}
+
 TEST(SourcePndDifference, GammaSurfaceFalseRefusedWithoutTheTerm)
 {
     CaseConfig c;
