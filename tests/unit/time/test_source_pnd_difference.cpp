@@ -97,28 +97,43 @@ TEST(SourcePndDifference, GammaWallsAddsTheDensityInvarianceTermToWallParticles)
     EXPECT_NEAR(with_walls[1], scale * (change + level), 1e-6);
 }
 
-TEST(SourcePndDifference, GammaWallsRefusedWithoutTheTermItExtends)
+namespace {
+
+/// The single-layer preset in a case named case.yaml, which require_supported accepts.
+CaseConfig single_layer_case()
 {
     CaseConfig c;
     c.file = "case.yaml";
     c.scheme = scheme_preset("single-layer");
+    EXPECT_NO_THROW(require_supported(c));
+    return c;
+}
+
+/// require_supported refuses `bad` naming `key`.
+void expect_refused(const CaseConfig& bad, const std::string& key, const std::string& what)
+{
+    try {
+        require_supported(bad);
+        ADD_FAILURE() << key << " accepted: " << what;
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.key(), key) << what;
+    }
+}
+
+} // namespace
+
+TEST(SourcePndDifference, GammaWallsRefusedWithoutTheTermItExtends)
+{
+    CaseConfig c = single_layer_case();
     c.scheme.gamma_walls = true;
     EXPECT_NO_THROW(require_supported(c));
-    for (int variant = 0; variant < 2; ++variant) {
-        CaseConfig bad = c;
-        if (variant == 0) {
-            bad.scheme.source = SourceScheme::pnd;
-            bad.scheme.gamma = 0;
-        } else {
-            bad.scheme.gamma = 0;
-        }
-        try {
-            require_supported(bad);
-            ADD_FAILURE() << "gamma_walls accepted in variant " << variant;
-        } catch (const InputError& e) {
-            EXPECT_EQ(e.key(), "scheme.gamma_walls");
-        }
-    }
+    CaseConfig other_source = c;
+    other_source.scheme.source = SourceScheme::pnd;
+    other_source.scheme.gamma = 0;
+    expect_refused(other_source, "scheme.gamma_walls", "source pnd");
+    CaseConfig no_gamma = c;
+    no_gamma.scheme.gamma = 0;
+    expect_refused(no_gamma, "scheme.gamma_walls", "gamma 0");
 }
 
 TEST(SourcePndDifference, GammaWallsLeavesOutWallParticlesBeyondTheLimit)
@@ -197,17 +212,10 @@ TEST(SourcePndDifference, GammaSurfaceFalseLeavesOutBothSignsNextToTheSurface)
 
 TEST(SourcePndDifference, GammaSurfaceFalseRefusedWithoutTheTerm)
 {
-    CaseConfig c;
-    c.file = "case.yaml";
-    c.scheme = scheme_preset("single-layer");
+    CaseConfig c = single_layer_case();
     c.scheme.gamma_surface = false;
     EXPECT_NO_THROW(require_supported(c));
-    CaseConfig bad = c;
-    bad.scheme.gamma = 0;
-    try {
-        require_supported(bad);
-        ADD_FAILURE() << "gamma_surface false accepted with gamma 0";
-    } catch (const InputError& e) {
-        EXPECT_EQ(e.key(), "scheme.gamma_surface");
-    }
+    CaseConfig no_gamma = c;
+    no_gamma.scheme.gamma = 0;
+    expect_refused(no_gamma, "scheme.gamma_surface", "gamma 0");
 }
