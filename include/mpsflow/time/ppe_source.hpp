@@ -30,13 +30,13 @@
 // With scheme.gamma_surface false the fluid particles with a free-surface particle within r_e
 // (bc/near_surface.hpp) get no density-invariance term: their PND lacks the fluid beyond the
 // surface, 1 % below n0 on average one row down, and gamma rho / dt^2 turns that into a suction
-// of a few rho g l0 under every free surface. They are left out whatever the sign of their
-// error: leaving out only the deficits turns the noise of their PND into a mean push outwards
-// (cases/spillway, Hd/l0 = 10: head 1.058 Hd against 1.041, C 2.018 against 2.089). Off by
-// default: with it the single-layer dam break at l0 = 8 mm stops at the impact (t = 0.27 s,
-// a compressed particle at the far wall no longer held back), so the cases that need it set it. In a thin jet that is all the jet: on
-// cases/spillway at Hd/l0 = 10 with pressures kept the crest read -0.26 to -0.58 rho g Hd with
-// the term there and -0.16 to +0.11 without it (x = -0.1 to 2 Hd; cases/spillway/README.md).
+// of a few rho g l0 under every free surface. In a thin jet that is all the jet: on
+// cases/spillway at Hd/l0 = 20 with pressures kept the crest read -0.18 to -0.59 rho g Hd with
+// the term there and -0.10 to +0.03 without it (x = 0 to 2 Hd; cases/spillway/README.md). They
+// are left out whatever the sign of their error: leaving out only the deficits turns the noise
+// of their PND into a mean push outwards (cases/spillway, Hd/l0 = 10: head 1.058 Hd against
+// 1.041, C 2.018 against 2.089). Off by default: with it the single-layer dam break at
+// l0 = 8 mm stops at the impact on the far wall (t = 0.27 s), so the cases that need it set it.
 // The corrected denominator is floored at 0.1 n0: it reaches that only after a PND change of
 // 0.9 n0 within one step, far past any meaningful state, and it must not change sign.
 // The limit L keeps the density-invariance term what it is for, the correction of a slow
