@@ -25,6 +25,26 @@ TEST(DensityError, ClampedOnlyWithALimit)
     EXPECT_FALSE(hit) << "no limit, nothing clamped";
 }
 
+namespace {
+
+/// A pnd-difference source: rho 1000, dt 0.01 (scale rho / dt^2 = 1e7), n0 5, gamma 0.1, no
+/// limit, gamma_walls off, gamma_surface's mask unset; `relaxation` alpha, and the missing-wall
+/// PND in the PND change when `missing_in_difference`.
+SourceParams difference_params(Real relaxation, bool missing_in_difference)
+{
+    SourceParams s;
+    s.source = SourceScheme::pnd_difference;
+    s.rho = 1000;
+    s.dt = 0.01;
+    s.n0 = 5.0;
+    s.relaxation = relaxation;
+    s.gamma = 0.1;
+    s.missing_in_difference = missing_in_difference;
+    return s;
+}
+
+} // namespace
+
 TEST(SourcePndDifference, GammaLimitBoundsOnlyTheDensityInvarianceTerm)
 {
     // Two fluid particles, no neighbours needed: the source reads the PNDs only.
@@ -32,13 +52,7 @@ TEST(SourcePndDifference, GammaLimitBoundsOnlyTheDensityInvarianceTerm)
     p.pnd = {5.2, 5.01};   // n*
     const std::vector<Real> n_start{6.0, 5.0};   // n^t: particle 0 20 % above n0, 1 at n0
     static const std::vector<Real> none;
-    SourceParams s;
-    s.source = SourceScheme::pnd_difference;
-    s.rho = 1000;
-    s.dt = 0.01;
-    s.n0 = 5.0;
-    s.relaxation = 0.5;
-    s.gamma = 0.1;
+    SourceParams s = difference_params(0.5, false);
     std::vector<Real> free_rhs, limited_rhs;
     EXPECT_EQ(ppe_source(s, p, {1, 1}, n_start, none, none, free_rhs), 0u);
     s.gamma_limit = 0.05;
@@ -54,25 +68,6 @@ TEST(SourcePndDifference, GammaLimitBoundsOnlyTheDensityInvarianceTerm)
     EXPECT_DOUBLE_EQ(limited_rhs[1], free_rhs[1]);
 }
 
-namespace {
-
-/// The pnd-difference source of the gamma_walls tests: rho 1000, dt 0.01 (scale 1e7), n0 5,
-/// alpha 0.3, gamma 0.1, the missing wall in the PND change; no limit, gamma_walls off.
-SourceParams wall_test_params()
-{
-    SourceParams s;
-    s.source = SourceScheme::pnd_difference;
-    s.rho = 1000;
-    s.dt = 0.01;
-    s.n0 = 5.0;
-    s.relaxation = 0.3;
-    s.gamma = 0.1;
-    s.missing_in_difference = true;
-    return s;
-}
-
-} // namespace
-
 TEST(SourcePndDifference, GammaWallsAddsTheDensityInvarianceTermToWallParticles)
 {
     // A fluid and a wall particle with the same PNDs and missing-wall PNDs: without
@@ -83,7 +78,7 @@ TEST(SourcePndDifference, GammaWallsAddsTheDensityInvarianceTermToWallParticles)
     p.pnd = {4.9, 4.9};                          // n*
     const std::vector<Real> n_start{4.0, 4.0};   // n^t
     const std::vector<Real> missing_start{1.2, 1.2}, missing_now{1.1, 1.1};
-    SourceParams s = wall_test_params();
+    SourceParams s = difference_params(0.3, true);
     std::vector<Real> fluid_only, with_walls;
     ppe_source(s, p, {1, 1}, n_start, missing_now, missing_start, fluid_only);
     s.gamma_walls = true;
@@ -146,7 +141,7 @@ TEST(SourcePndDifference, GammaWallsLeavesOutWallParticlesBeyondTheLimit)
     p.pnd = {4.8, 3.8, 3.8};                          // n*
     const std::vector<Real> n_start{3.8, 3.0, 3.0};   // n^t
     const std::vector<Real> missing{1.0, 1.0, 1.0};   // the same at both times
-    SourceParams s = wall_test_params();
+    SourceParams s = difference_params(0.3, true);
     s.gamma_limit = 0.05;
     s.gamma_walls = true;
     std::vector<Real> rhs;
@@ -171,8 +166,7 @@ TEST(SourcePndDifference, GammaSurfaceFalseLeavesOutFluidNextToTheSurface)
     p.pnd = {5.0, 5.0};                          // n*
     const std::vector<Real> n_start{4.9, 4.9};   // n^t
     const std::vector<Real> none;
-    SourceParams s = wall_test_params();
-    s.missing_in_difference = false;
+    SourceParams s = difference_params(0.3, false);
     std::vector<Real> all, masked;
     ppe_source(s, p, {1, 1}, n_start, none, none, all);
     const std::vector<std::uint8_t> near{0, 1};
@@ -198,8 +192,7 @@ TEST(SourcePndDifference, GammaSurfaceFalseLeavesOutBothSignsNextToTheSurface)
     p.pnd = {5.2, 5.0};                          // n*
     const std::vector<Real> n_start{5.1, 4.9};   // n^t: +2 % and -2 %
     const std::vector<Real> none;
-    SourceParams s = wall_test_params();
-    s.missing_in_difference = false;
+    SourceParams s = difference_params(0.3, false);
     const std::vector<std::uint8_t> near{1, 1};
     s.near_surface = &near;
     std::vector<Real> rhs;
