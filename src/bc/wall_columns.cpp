@@ -46,6 +46,21 @@ VecD column_gradient_weights(const WallColumns& c, const VecD& x, const VecD& wa
     return g;
 }
 
+SymTensor2 column_moment(const WallColumns& c, const VecD& x, const VecD& wall_position,
+                         const VecD& wall_normal, Real wall_curvature)
+{
+    SymTensor2 m;
+    for (int k = 1; k <= c.rows; ++k) {
+        const VecD dx = wall_position - (k * c.l0) * wall_normal - x;
+        const Real r2 = norm2(dx);
+        if (!(r2 > 0) || r2 >= c.r_e * c.r_e)
+            continue;
+        m.add_direction(dx, column_weight(wall_curvature, c.l0, k) *
+                                kernel_weight(c.kernel, std::sqrt(r2), c.r_e));
+    }
+    return m;
+}
+
 MissingPnd straight_wall_missing_pnd(const WallColumns& c, Real s, Real a)
 {
     const VecD x{{a * c.l0, s * c.l0}};

@@ -27,6 +27,8 @@ nlohmann::json scheme_json(const SchemeConfig& s)
     j["gamma_walls"] = s.gamma_walls;
     j["gamma_surface"] = s.gamma_surface;
     j["gradient"] = to_string(s.gradient);
+    j["gradient_correction"] = to_string(s.gradient_correction);
+    j["gradient_correction_floor"] = s.gradient_correction_floor;
     j["xsph_eps"] = s.xsph_eps;
     j["compressibility"] = s.compressibility;
     j["collision"] = s.collision;

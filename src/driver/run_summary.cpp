@@ -55,6 +55,11 @@ nlohmann::json make_summary(const Simulation& sim, const RunTotals& tot, const P
     const long limited = sim.gamma_limited();   // collective
     j["ppe"]["gamma_limited_mean"] =
         tot.ppe_solves > 0 ? static_cast<double>(limited) / tot.ppe_solves : 0.0;
+    // scheme.gradient_correction: fluid particles per step whose gradient was corrected (the
+    // corrector follows every solve, so solves count the steps; time/gradient_correction.hpp)
+    const long corrected = sim.gradient_corrected();   // collective
+    j["corrector"]["gradient_corrected_mean"] =
+        tot.ppe_solves > 0 ? static_cast<double>(corrected) / tot.ppe_solves : 0.0;
     j["particles"]["fluid_initial"] = tot.fluid_initial;
     j["particles"]["fluid_final"] = sim.global_count(Kind::fluid);
     j["particles"]["wall"] = sim.global_count(Kind::wall);

@@ -96,6 +96,8 @@ void write_scheme(Writer& w, const SchemeConfig& s)
     w.boolean("gamma_walls", s.gamma_walls);
     w.boolean("gamma_surface", s.gamma_surface);
     w.text("gradient", to_string(s.gradient));
+    w.text("gradient_correction", to_string(s.gradient_correction));
+    w.real("gradient_correction_floor", s.gradient_correction_floor);
     w.real("xsph_eps", s.xsph_eps);
     w.real("xsph_speed", s.xsph_speed);
     w.real("compressibility", s.compressibility);

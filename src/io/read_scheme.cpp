@@ -70,6 +70,10 @@ void apply_overrides(const MapReader& m, SchemeConfig& s)
     if (m.has("gamma_surface"))
         s.gamma_surface = m.boolean("gamma_surface");
     set_choice(m, "gradient", s.gradient, {GradientScheme::original, GradientScheme::conservative});
+    set_choice(m, "gradient_correction", s.gradient_correction,
+               {GradientCorrectionScope::none, GradientCorrectionScope::walls,
+                GradientCorrectionScope::all});
+    real("gradient_correction_floor", s.gradient_correction_floor);
     real("xsph_eps", s.xsph_eps);
     real("xsph_speed", s.xsph_speed);
     real("compressibility", s.compressibility);

@@ -140,6 +140,15 @@ void declare_scheme(std::vector<D>& v)
          "surface too");
     comp("gradient", T::choice, "", "pressure gradient form")
         .one_of(names({GradientScheme::original, GradientScheme::conservative}));
+    comp("gradient_correction", T::choice, "",
+         "multiply the pressure gradient by the inverse moment matrix (corrective matrix): "
+         "nowhere, next to walls, or on every non-surface fluid particle")
+        .one_of(names({GradientCorrectionScope::none, GradientCorrectionScope::walls,
+                       GradientCorrectionScope::all}));
+    comp("gradient_correction_floor", T::real, "",
+         "gradient_correction: smallest eigenvalue of the moment matrix that is corrected "
+         "(a full neighbourhood gives about 1)")
+        .in(left_open(0, 1));
     comp("xsph_eps", T::real, "", "XSPH-like velocity smoothing epsilon; 0 = off").in(closed(0, 1));
     comp("xsph_speed", T::real, "m/s",
          "XSPH on slow fluid only: pairs weighted by max(0, 1 - |u| / xsph_speed); 0 = all")

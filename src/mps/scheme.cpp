@@ -188,6 +188,15 @@ const char* to_string(NegativePressure v)
 {
     return v == NegativePressure::keep ? "keep" : "clamp";
 }
+const char* to_string(GradientCorrectionScope v)
+{
+    switch (v) {
+    case GradientCorrectionScope::none: return "none";
+    case GradientCorrectionScope::walls: return "walls";
+    case GradientCorrectionScope::all: return "all";
+    }
+    return "?";
+}
 const char* to_string(MissingWall v)
 {
     switch (v) {

@@ -41,4 +41,11 @@ long Simulation::gamma_limited() const
     return total;
 }
 
+long Simulation::gradient_corrected() const
+{
+    long total = 0;
+    MPI_Allreduce(&gradient_corrected_, &total, 1, MPI_LONG, MPI_SUM, comm_);
+    return total;
+}
+
 } // namespace mpsflow

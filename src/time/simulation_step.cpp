@@ -16,6 +16,7 @@
 #include "mpsflow/mps/kernel.hpp"
 #include "mpsflow/mps/operators.hpp"
 #include "mpsflow/particles/spatial_order.hpp"
+#include "mpsflow/time/gradient_correction.hpp"
 #include "mpsflow/time/grounding.hpp"
 #include "mpsflow/time/ppe_source.hpp"
 #include "mpsflow/time/ppe_source_literature.hpp"
@@ -380,6 +381,15 @@ void Simulation::corrector(Real dt)
     gp.columns = missing_everywhere();
     gp.wall = columns_;
     pressure_gradient(gp, neighbors_, particles_, grad_);
+    if (config_.scheme.gradient_correction != GradientCorrectionScope::none) {
+        GradientCorrection gc;   // time/gradient_correction.hpp
+        gc.walls_only = config_.scheme.gradient_correction == GradientCorrectionScope::walls;
+        gc.n0 = gp.n0;
+        gc.floor = config_.scheme.gradient_correction_floor;
+        gc.columns = gp.columns;
+        gc.wall = columns_;
+        gradient_corrected_ += correct_gradient(gc, neighbors_, particles_, grad_);
+    }
     const Real inv_rho = 1.0 / config_.physics.density;
     for (LocalIndex i = 0; i < n; ++i) {
         if (particles_.kind[i] != Kind::fluid) continue;

@@ -26,6 +26,7 @@
 // r_e part is complete for a list of radius >= r_e, the r_e,lap part for radius >= r_e,lap.
 #include <vector>
 
+#include "mpsflow/core/sym_tensor.hpp"
 #include "mpsflow/core/vec.hpp"
 #include "mpsflow/mps/scheme.hpp"
 #include "mpsflow/neighbor/neighbor_list.hpp"
@@ -61,6 +62,13 @@ MissingPnd column_pnd(const WallColumns& c, const VecD& x, const VecD& wall_posi
 /// eq. 3 (before its factor d / n0). A coincident point contributes nothing.
 VecD column_gradient_weights(const WallColumns& c, const VecD& x, const VecD& wall_position,
                              const VecD& wall_normal, Real wall_curvature);
+
+/// Moment of one wall particle's column at x (radius r_e), the columns' part of the gradient
+/// correction's matrix (time/gradient_correction.hpp):
+///   sum_k c_k w(|d_k - x|) e_k e_k^T,   e_k = (d_k - x) / |d_k - x|,
+/// before its factor d / n0. A coincident point contributes nothing.
+SymTensor2 column_moment(const WallColumns& c, const VecD& x, const VecD& wall_position,
+                         const VecD& wall_normal, Real wall_curvature);
 
 /// The straight-wall table: PND from the absent dummy rows of an infinite straight wall row
 /// (particles at m l0, m integer, on the line y = 0; dummies at (m l0, -k l0)) at a point

@@ -23,6 +23,11 @@ enum class SourceScheme {
 };
 enum class GradientScheme { original, conservative };
 enum class NegativePressure { keep, clamp };
+/// Which fluid particles the gradient correction acts on (time/gradient_correction.hpp):
+///   none   nowhere
+///   walls  those with a wall particle within r_e
+///   all    every non-surface fluid particle
+enum class GradientCorrectionScope { none, walls, all };
 /// Where the single-layer scheme adds the PND of the missing dummy rows (bc/wall_columns.hpp):
 ///   none     nowhere (the paper as printed; the density-invariance term, if on, still uses it)
 ///   surface  in the free-surface test (eq. 26) of fluid particles near walls (METHOD.md section 9)
@@ -55,6 +60,11 @@ struct SchemeConfig {
     /// surface, which the term would read as expansion: time/ppe_source.hpp)
     bool gamma_surface = true;
     GradientScheme gradient = GradientScheme::original;
+    /// multiply the pressure gradient of non-surface fluid particles (all, or those next to a
+    /// wall) by the inverse of their moment matrix (time/gradient_correction.hpp)
+    GradientCorrectionScope gradient_correction = GradientCorrectionScope::none;
+    /// gradient_correction: only where the moment matrix's smaller eigenvalue is at least this
+    Real gradient_correction_floor = 0.4;
     Real xsph_eps = 0.0;
     /// XSPH on slow fluid only: pair weight (f_i + f_j) / 2, f = max(0, 1 - |u| / xsph_speed)
     /// [m/s] (time/xsph.hpp); 0 = every pair
@@ -96,5 +106,6 @@ const char* to_string(SourceScheme v);
 const char* to_string(GradientScheme v);
 const char* to_string(NegativePressure v);
 const char* to_string(MissingWall v);
+const char* to_string(GradientCorrectionScope v);
 
 } // namespace mpsflow

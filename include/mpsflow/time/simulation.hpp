@@ -143,6 +143,9 @@ class Simulation {
     /// Particle-solves whose density-invariance term hit scheme.gamma_limit, summed over the
     /// ranks and the run's solves (time/ppe_source.hpp). Collective.
     long gamma_limited() const;
+    /// Fluid particle-steps whose pressure gradient scheme.gradient_correction corrected,
+    /// summed over the ranks and the run's steps (time/gradient_correction.hpp). Collective.
+    long gradient_corrected() const;
 
   private:
     void refresh_decomposition();
@@ -207,6 +210,7 @@ class Simulation {
     bool skip_dry_walls_ = false; ///< dummy-rows walls and solver.dry_wall_rows: skip
     long dry_solves_ = 0, dry_walls_ = 0, dry_unknowns_ = 0; ///< this rank's DryWallCounts
     long gamma_limited_ = 0;    ///< this rank's share of gamma_limited()
+    long gradient_corrected_ = 0; ///< this rank's share of gradient_corrected()
     bool single_layer_ = false; ///< scheme.wall == single-layer
     bool start_pnd_ = false;    ///< the source needs n^t: start_list_ at r^n
     bool smoothing_ = false;    ///< scheme.xsph_eps > 0
