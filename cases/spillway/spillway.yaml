@@ -38,13 +38,6 @@ scheme:
   #   thin nappe that was all of it (-0.18 to -0.59 rho g Hd along the crest with pressures
   #   kept). Without the term there, clamping only dilates the nappe and lowers C (2.044
   #   against 2.089 at Hd/l0 = 10).
-  # - gradient_correction all: the pressure gradient times the inverse moment matrix
-  #   (include/mpsflow/time/gradient_correction.hpp). Without it the gradient of the first
-  #   fluid row at the upstream quadrant's sharp bend gave about a third of the pressure drop
-  #   along it, and the disordered interior lost head too: the head for the inflow was
-  #   He/Hd = 1.041 / 1.023 (Hd/l0 = 10 / 20), C 6 % and 5 % low; with it 1.000 / 0.996
-  #   (README "Measured 2026-12-25 (session 15)"). It also lowers the crest pressure a little
-  #   and the t = 0.01 s hydrostatic reading by l0/2 of depth (-2.5 % at Hd/l0 = 10).
   # The reservoir's pressure then carries a global mode of 8-12 % rms at 10-100 Hz (right in
   # the time mean); --set scheme.xsph_eps=0.005 brings it to 3 % at C 5 % lower (measured with
   # the scheme of 2026-12-24).
@@ -57,7 +50,6 @@ scheme:
   gamma_walls: true
   gamma_surface: false
   negative_pressure: keep
-  gradient_correction: all
 time:
   end: 4.0
   courant: 0.2
