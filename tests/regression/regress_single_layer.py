@@ -10,6 +10,7 @@ Checks:
   sl_basin       water at rest in the semicircular basin of cases/basin (curved single-layer wall)
   sl_dambreak    the dam break with single-layer walls to 4 s: settled bed pressure, no penetration
   sl_ranks       50 steps of the single-layer tank on 2 ranks equal the 1-rank run
+  sl_ranks_gradient_correction  the same with scheme.gradient_correction: all
 """
 import glob
 import math
@@ -210,13 +211,24 @@ def sl_dambreak(args):
 
 def sl_ranks(args):
     """50 steps of the single-layer tank on 2 ranks equal the 1-rank run (positions, pressures)."""
+    ranks_agree(args, 'sl_ranks', [])
+
+
+def sl_ranks_gradient_correction(args):
+    """The same with scheme.gradient_correction: all (time/gradient_correction.hpp): the moment
+    matrices of particles next to the rank boundary use ghost positions, kinds and, for the
+    virtual dummy columns, ghost wall normals and curvatures."""
+    ranks_agree(args, 'sl_ranks_gc', ['scheme.gradient_correction=all'])
+
+
+def ranks_agree(args, name, extra):
     import h5py
     dt, steps = 1e-3, 50
     sets = ['time={end: %g, dt: %g}' % (dt * steps, dt), 'output.interval=%g' % (dt * steps),
-            'solver.rtol=1e-12']
+            'solver.rtol=1e-12'] + extra
     data = {}
     for np in (1, 2):
-        out = os.path.join(args.work, 'sl_ranks_np%d' % np)
+        out = os.path.join(args.work, '%s_np%d' % (name, np))
         R.run(args, args.exe, np=np, out=out, extra=['run', R.case('hydrostatic_sl')], sets=sets)
         last = sorted(glob.glob(os.path.join(out, 'particles_*.h5')))[-1]
         with h5py.File(last, 'r') as f:
