@@ -7,9 +7,9 @@
 //   M_i = d/n0 sum_j w_ij e_ij e_ij^T,   e_ij = r_ij / |r_ij|,
 // which is the identity only where the neighbourhood is full and isotropic. Where it is not, the
 // gradient is too weak in the directions with few neighbours: next to the sharp convex bend of
-// the spillway's upstream quadrant (radii 0.2 and 0.04 Hd, one to four l0) the first fluid row
-// was accelerated by about a third of the pressure drop along it and lost half its head
-// (cases/spillway/README.md). The correction replaces the gradient of a non-surface fluid
+// the spillway's upstream quadrant (radii 0.2 and 0.04 Hd, one to four l0) the pressure force
+// gave the first fluid row about a third of the kinetic energy its pressure drop should give,
+// and the row lost half its head (cases/spillway/README.md, session 15). The correction replaces the gradient of a non-surface fluid
 // particle by M_i^-1 times it, with the virtual dummy columns of single-layer walls
 // (bc/wall_columns.hpp) in M_i as they are in the gradient.
 //
