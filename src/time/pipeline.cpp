@@ -42,6 +42,8 @@ Pipeline describe_pipeline(const PipelineCase& c)
           "halo");
     stage("inlet_pressure", c.has_inlets, "no geometry.inlets", "halo");
     stage("corrector", true);
+    stage("gradient_correction", c.gradient_correction, "scheme.gradient_correction: none",
+          "corrector");
     stage("smoothing", c.smoothing, "scheme.xsph_eps = 0");
     stage("collision", c.collision, "scheme.collision = 0");
     stage("open_boundaries", c.open_boundaries,

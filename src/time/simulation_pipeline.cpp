@@ -16,6 +16,7 @@ Pipeline Simulation::pipeline() const
     c.open_boundaries = open_.any();
     c.smoothing = smoothing_;
     c.collision = config_.scheme.collision > 0;
+    c.gradient_correction = config_.scheme.gradient_correction != GradientCorrectionScope::none;
     c.explicit_eos = config_.scheme.source == SourceScheme::eos;
     c.keep_dry_wall_rows = config_.solver.keep_dry_wall_rows;
     return describe_pipeline(c);

@@ -23,6 +23,7 @@ struct PipelineCase {
     bool open_boundaries = false;///< inlets, outlets or discharge meters
     bool smoothing = false;      ///< scheme.xsph_eps > 0
     bool collision = false;      ///< scheme.collision > 0
+    bool gradient_correction = false; ///< scheme.gradient_correction != none
     bool explicit_eos = false;   ///< scheme.source: eos (no PPE)
     bool keep_dry_wall_rows = true; ///< solver.dry_wall_rows: keep (the default)
 };

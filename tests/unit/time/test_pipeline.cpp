@@ -69,6 +69,14 @@ TEST(Pipeline, ViscousSingleLayerSpillwayRunsItsExtraStages)
     EXPECT_EQ(reason(p, "dummy_pressure"), "scheme.wall: single-layer (no dummy rows)");
     EXPECT_NE(reason(p, "dry_wall_rows").find("single-layer"), std::string::npos);
     EXPECT_EQ(reason(p, "collision"), "scheme.collision = 0");
+    EXPECT_EQ(reason(p, "gradient_correction"), "scheme.gradient_correction: none");
+    c.gradient_correction = true;
+    const Pipeline corrected = describe_pipeline(c);
+    each_stage_once(corrected);
+    EXPECT_TRUE(runs(corrected, "gradient_correction"));
+    const auto at = std::find(corrected.stages.begin(), corrected.stages.end(), "corrector");
+    ASSERT_NE(at, corrected.stages.end());
+    EXPECT_EQ(*(at + 1), "gradient_correction") << "right after the corrector's gradient";
 }
 
 TEST(Pipeline, KeptDryWallRowsAndTheEquationOfState)
