@@ -29,6 +29,7 @@ nlohmann::json scheme_json(const SchemeConfig& s)
     j["gradient"] = to_string(s.gradient);
     j["gradient_correction"] = to_string(s.gradient_correction);
     j["gradient_correction_floor"] = s.gradient_correction_floor;
+    j["surface_depth"] = s.surface_depth;
     j["xsph_eps"] = s.xsph_eps;
     j["compressibility"] = s.compressibility;
     j["collision"] = s.collision;

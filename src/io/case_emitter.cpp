@@ -98,6 +98,7 @@ void write_scheme(Writer& w, const SchemeConfig& s)
     w.text("gradient", to_string(s.gradient));
     w.text("gradient_correction", to_string(s.gradient_correction));
     w.real("gradient_correction_floor", s.gradient_correction_floor);
+    w.real("surface_depth", s.surface_depth);
     w.real("xsph_eps", s.xsph_eps);
     w.real("xsph_speed", s.xsph_speed);
     w.real("compressibility", s.compressibility);

@@ -74,6 +74,7 @@ void apply_overrides(const MapReader& m, SchemeConfig& s)
                {GradientCorrectionScope::none, GradientCorrectionScope::walls,
                 GradientCorrectionScope::all});
     real("gradient_correction_floor", s.gradient_correction_floor);
+    real("surface_depth", s.surface_depth);
     real("xsph_eps", s.xsph_eps);
     real("xsph_speed", s.xsph_speed);
     real("compressibility", s.compressibility);

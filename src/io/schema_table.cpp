@@ -149,6 +149,10 @@ void declare_scheme(std::vector<D>& v)
          "gradient_correction: smallest eigenvalue of the moment matrix that is corrected "
          "(a full neighbourhood gives about 1)")
         .in(left_open(0, 1));
+    comp("surface_depth", T::real, "l0",
+         "Dirichlet pressure of free-surface particles: rho g.m at this depth below a still "
+         "surface (m: towards the neighbours); 0 = P = 0")
+        .in(closed(0, 1));
     comp("xsph_eps", T::real, "", "XSPH-like velocity smoothing epsilon; 0 = off").in(closed(0, 1));
     comp("xsph_speed", T::real, "m/s",
          "XSPH on slow fluid only: pairs weighted by max(0, 1 - |u| / xsph_speed); 0 = all")

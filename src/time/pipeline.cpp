@@ -31,6 +31,7 @@ Pipeline describe_pipeline(const PipelineCase& c)
                                                 : "solver.dry_wall_rows: skip";
         stage("dry_wall_rows", !c.single_layer && c.has_walls && c.keep_dry_wall_rows,
               dry_reason, "ppe_setup");
+        stage("surface_value", c.surface_value, "scheme.surface_depth = 0", "ppe_setup");
         stage("ppe_solve", true);
     } else {
         stage("eos", true);

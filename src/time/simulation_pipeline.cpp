@@ -17,6 +17,7 @@ Pipeline Simulation::pipeline() const
     c.smoothing = smoothing_;
     c.collision = config_.scheme.collision > 0;
     c.gradient_correction = config_.scheme.gradient_correction != GradientCorrectionScope::none;
+    c.surface_value = config_.scheme.surface_depth > 0;
     c.explicit_eos = config_.scheme.source == SourceScheme::eos;
     c.keep_dry_wall_rows = config_.solver.keep_dry_wall_rows;
     return describe_pipeline(c);

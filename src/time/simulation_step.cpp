@@ -23,6 +23,7 @@
 #include "mpsflow/time/pressure_gradient.hpp"
 #include "mpsflow/time/simulation.hpp"
 #include "mpsflow/time/stage_scope.hpp"
+#include "mpsflow/time/surface_pressure.hpp"
 #include "mpsflow/time/xsph.hpp"
 
 namespace mpsflow {
@@ -325,6 +326,17 @@ bool Simulation::solve_pressure(Real dt, StepReport& report)
         }
         if (is_literature_source(src.source))   // eq. 13, 14, 16, 18 (ppe_source_literature.hpp)
             literature_rhs(dt, active);
+        surface_value_.clear();
+        if (config_.scheme.surface_depth > 0) {   // P_s on surface particles (surface_pressure.hpp)
+            SurfaceValueParams sv;
+            sv.rho = config_.physics.density;
+            sv.gravity = config_.physics.gravity;
+            sv.depth = config_.scheme.surface_depth * constants_.l0;
+            surface_values(sv, neighbors_, particles_, roles_, surface_value_);
+            halo_.forward(surface_value_);
+            add_dirichlet_values(neighbors_, roles_, surface_value_, constants_.lap_coefficient,
+                                 rhs_);
+        }
         solver_->assemble(neighbors_, roles_, report.ppe_rows, constants_.lap_coefficient,
                           diag_extra_);
     }
@@ -343,7 +355,8 @@ bool Simulation::solve_pressure(Real dt, StepReport& report)
     // 2026-12-24"); particles_.pressure still holds the last step's pressure here.
     const Real blend = config_.scheme.pressure_blend;
     for (LocalIndex i = 0; i < n; ++i) {
-        Real p = roles_[i] >= 0 ? pressure_owned_[i] : 0.0;
+        Real p = roles_[i] >= 0 ? pressure_owned_[i]
+                 : surface_value_.empty() ? 0.0 : surface_value_[i];
         if (roles_[i] >= 0 && blend < 1) p = blend * p + (1 - blend) * particles_.pressure[i];
         if (clamp) p = std::max(p, config_.scheme.clamp_floor);
         particles_.pressure[i] = p;

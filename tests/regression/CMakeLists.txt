@@ -29,11 +29,12 @@ set(REGRESS_SL ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regress_single_
     --exe $<TARGET_FILE:mpsflow_exe> --mpirun ${MPIEXEC_EXECUTABLE}
     --work ${CMAKE_BINARY_DIR}/regression)
 foreach(check sl_presets sl_hydrostatic sl_basin sl_dambreak sl_ranks
-              sl_ranks_gradient_correction)
+              sl_ranks_gradient_correction sl_surface_value sl_ranks_surface_value)
   add_test(NAME regression_${check} COMMAND ${REGRESS_SL} ${check})
   set_tests_properties(regression_${check} PROPERTIES LABELS regression TIMEOUT 300)
 endforeach()
 set_tests_properties(regression_sl_ranks regression_sl_ranks_gradient_correction
+                     regression_sl_ranks_surface_value
                      PROPERTIES PROCESSORS 2)
 set_tests_properties(regression_sl_dambreak PROPERTIES TIMEOUT 600)  # 4 s of a violent flow
 # --- end single-layer walls ---------------------------------------------------------------------

@@ -11,6 +11,10 @@ Checks:
   sl_dambreak    the dam break with single-layer walls to 4 s: settled bed pressure, no penetration
   sl_ranks       50 steps of the single-layer tank on 2 ranks equal the 1-rank run
   sl_ranks_gradient_correction  the same with scheme.gradient_correction: all
+  sl_surface_value  the tank with the gradient correction, with and without the free-surface
+                 Dirichlet value (scheme.surface_depth): the value takes the pressure back to
+                 hydrostatic
+  sl_ranks_surface_value  sl_ranks with the gradient correction and the surface value
 """
 import glob
 import math
@@ -219,6 +223,43 @@ def sl_ranks_gradient_correction(args):
     matrices of particles next to the rank boundary use ghost positions, kinds and, for the
     virtual dummy columns, ghost wall normals and curvatures."""
     ranks_agree(args, 'sl_ranks_gc', ['scheme.gradient_correction=all'])
+
+
+def sl_surface_value(args):
+    """The single-layer tank for 2 s with scheme.gradient_correction: all, with and without
+    scheme.surface_depth: 0.5 (time/surface_pressure.hpp). The corrected gradient no longer makes
+    up for the surface particles' P = 0 sitting about l0/2 below the true surface, so without the
+    value probe A reads about 2 % low; with it the pressure is hydrostatic again. Over [1, 2] s:
+    over [0.5, 1] s both still settle (-1.1 % and +0.9 %, 2026-12-25)."""
+    end, t0 = 2.0, 1.0
+    rel = {}
+    for depth in (0.0, 0.5):
+        out = os.path.join(args.work, 'sl_surface_value_%g' % depth)
+        R.run(args, args.exe, out=out, extra=['run', R.case('hydrostatic_sl')],
+              sets=['time.end=%g' % end, 'output.interval=%g' % end,
+                    'scheme.gradient_correction=all', 'scheme.surface_depth=%g' % depth])
+        s = R.summary(out)
+        ref, h = metrics.hydrostatic_reference(RHO, G, s['particles']['fluid_initial'],
+                                               spacing_of(s), 0.4, 0.02)
+        pr = metrics.read_probes(out)
+        f = metrics.noise(pr['time'], pr['A'], t0, end)
+        rel[depth] = (f['mean'] - ref) / ref
+        print('surface_depth %g: A mean %.1f Pa (ref %.1f, %+.2f %%), noise_filtered %.1f Pa'
+              % (depth, f['mean'], ref, 100 * rel[depth], f['noise_filtered']))
+        R.check(s['penetrations'] == 0, 'surface_depth %g: no penetrations (%d)'
+                % (depth, s['penetrations']))
+    # The issue-4 target for the tank (as sl_hydrostatic), and the value must be what brings it.
+    R.check(abs(rel[0.5]) < 0.01, 'with the surface value A is within 1 %% of rho g (h - 0.02): '
+            '%+.2f %%' % (100 * rel[0.5]))
+    R.check(abs(rel[0.5]) < 0.5 * abs(rel[0.0]), 'the surface value at least halves the error '
+            'of the corrected gradient alone (%+.2f %% against %+.2f %%)'
+            % (100 * rel[0.5], 100 * rel[0.0]))
+
+
+def sl_ranks_surface_value(args):
+    """sl_ranks with the gradient correction and the surface value: a surface particle's value
+    comes from its whole neighbourhood and reaches the rows of other ranks through the halo."""
+    ranks_agree(args, 'sl_ranks_sv', ['scheme.gradient_correction=all', 'scheme.surface_depth=0.5'])
 
 
 def ranks_agree(args, name, extra):

@@ -65,6 +65,10 @@ struct SchemeConfig {
     GradientCorrectionScope gradient_correction = GradientCorrectionScope::none;
     /// gradient_correction: only where the moment matrix's smaller eigenvalue is at least this
     Real gradient_correction_floor = 0.4;
+    /// Dirichlet value of free-surface particles: the pressure at this depth [l0] below a
+    /// still surface, rho (surface_depth l0) max(0, g . m) (time/surface_pressure.hpp);
+    /// 0 = P = 0 (the printed method)
+    Real surface_depth = 0.0;
     Real xsph_eps = 0.0;
     /// XSPH on slow fluid only: pair weight (f_i + f_j) / 2, f = max(0, 1 - |u| / xsph_speed)
     /// [m/s] (time/xsph.hpp); 0 = every pair

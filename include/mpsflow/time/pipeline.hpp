@@ -5,7 +5,7 @@
 //
 // Stage names are the `stages.<name>` timers where a stage has its own timer; a few are timed
 // under a larger one (timed_under): neighbors_start under neighbors, wall_columns under pnd,
-// dry_wall_rows under ppe_setup, dummy_pressure and inlet_pressure under halo.
+// dry_wall_rows and surface_value under ppe_setup, dummy_pressure and inlet_pressure under halo.
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,6 +24,7 @@ struct PipelineCase {
     bool smoothing = false;      ///< scheme.xsph_eps > 0
     bool collision = false;      ///< scheme.collision > 0
     bool gradient_correction = false; ///< scheme.gradient_correction != none
+    bool surface_value = false;  ///< scheme.surface_depth > 0
     bool explicit_eos = false;   ///< scheme.source: eos (no PPE)
     bool keep_dry_wall_rows = true; ///< solver.dry_wall_rows: keep (the default)
 };

@@ -226,6 +226,7 @@ class Simulation {
     std::vector<Real> rhs_;
     std::vector<Real> diag_extra_;
     std::vector<Real> pressure_owned_;
+    std::vector<Real> surface_value_;   ///< scheme.surface_depth: P_s (owned, ghosts)
     std::vector<Real> pnd_start_;                         ///< n^t (owned)
     std::vector<Real> missing_start_, missing_lap_start_; ///< missing-wall PND at r^n (owned)
     std::vector<std::uint8_t> near_surface_;   ///< owned: a free-surface particle within r_e

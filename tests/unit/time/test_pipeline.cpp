@@ -77,6 +77,14 @@ TEST(Pipeline, ViscousSingleLayerSpillwayRunsItsExtraStages)
     const auto at = std::find(corrected.stages.begin(), corrected.stages.end(), "corrector");
     ASSERT_NE(at, corrected.stages.end());
     EXPECT_EQ(*(at + 1), "gradient_correction") << "right after the corrector's gradient";
+    EXPECT_EQ(reason(p, "surface_value"), "scheme.surface_depth = 0");
+    c.surface_value = true;
+    const Pipeline valued = describe_pipeline(c);
+    each_stage_once(valued);
+    EXPECT_TRUE(runs(valued, "surface_value"));
+    const auto setup = std::find(valued.stages.begin(), valued.stages.end(), "ppe_setup");
+    ASSERT_NE(setup, valued.stages.end());
+    EXPECT_EQ(*(setup + 1), "surface_value") << "part of the PPE's set-up, before the solve";
 }
 
 TEST(Pipeline, KeptDryWallRowsAndTheEquationOfState)
