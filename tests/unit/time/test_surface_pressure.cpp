@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "../driver/petsc_environment.hpp"
+#include "source_fixture.hpp"
 #include "mpsflow/io/case.hpp"
 #include "mpsflow/mps/kernel.hpp"
 #include "mpsflow/mps/operators.hpp"
@@ -23,7 +24,7 @@ constexpr Real kRlap = 4.0 * kL0;
 constexpr Real kRho = 1000.0;
 constexpr Real kG = 9.81;
 
-Vec2 v(Real x, Real y) { return Vec2{{x, y}}; }
+using mpsflow_test::v;
 
 /// Fluid rows y = 0, -l0, ..., -rows l0 over |x| <= half l0; the top row flagged surface.
 /// (With `up`, the rows go upwards from y = 0 instead: the surface row is the underside.)
@@ -45,10 +46,7 @@ Particles slab(int rows, int half, bool up = false)
 
 NeighborList neighbours(const Particles& p)
 {
-    NeighborList list;
-    list.build(p.position, p.n_local(), kRlap);
-    compute_weights(list, KernelType::standard, kRe, kRlap);
-    return list;
+    return mpsflow_test::make_list(p, kRe, kRlap);   // source_fixture.hpp
 }
 
 /// kDirichlet for surface particles, 0 (an unknown; the numbering does not matter here) else.
