@@ -151,7 +151,7 @@ void declare_scheme(std::vector<D>& v)
         .in(left_open(0, 1));
     comp("surface_depth", T::real, "l0",
          "Dirichlet pressure of free-surface particles: rho g.m at this depth below a still "
-         "surface (m: towards the neighbours); 0 = P = 0")
+         "surface (m: towards the neighbours), PPE sources only; 0 = P = 0")
         .in(closed(0, 1));
     comp("xsph_eps", T::real, "", "XSPH-like velocity smoothing epsilon; 0 = off").in(closed(0, 1));
     comp("xsph_speed", T::real, "m/s",
