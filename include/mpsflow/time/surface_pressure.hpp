@@ -1,9 +1,9 @@
 #pragma once
 // The free-surface Dirichlet value (scheme.surface_depth).
 //
-// MPS gives the surface particles P = 0 (METHOD.md eq. 12). On a lattice their centres sit
-// about l0/2 below the true free surface, so the pressure field carries P = 0 half a spacing
-// too deep: the hydrostatic pressure comes out short by about rho g l0 / 2. The uncorrected
+// MPS gives the surface particles P = 0 (METHOD.md section 3, step 3). On a lattice their
+// centres sit about l0/2 below the true free surface, so the pressure field carries P = 0 half
+// a spacing too deep: the hydrostatic pressure comes out short by about rho g l0 / 2. The uncorrected
 // gradient hides this (its moment matrix is short of the identity under a surface), the
 // corrected one (scheme.gradient_correction) does not (cases/spillway/README.md, "Measured
 // 2026-12-25 (session 15)").
