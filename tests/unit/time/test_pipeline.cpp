@@ -22,6 +22,21 @@ std::string reason(const Pipeline& p, const std::string& s)
     return "";
 }
 
+/// The stage that runs right after `s`, or "" if `s` does not run or is the last.
+std::string next_stage(const Pipeline& p, const std::string& s)
+{
+    const auto at = std::find(p.stages.begin(), p.stages.end(), s);
+    return at == p.stages.end() || at + 1 == p.stages.end() ? "" : *(at + 1);
+}
+
+/// The timer a stage is timed under, or "" if it has its own.
+std::string timer_of(const Pipeline& p, const std::string& s)
+{
+    for (const auto& [name, timer] : p.timed_under)
+        if (name == s) return timer;
+    return "";
+}
+
 void each_stage_once(const Pipeline& p)
 {
     for (const auto& s : p.stages) {
@@ -70,21 +85,16 @@ TEST(Pipeline, ViscousSingleLayerSpillwayRunsItsExtraStages)
     EXPECT_NE(reason(p, "dry_wall_rows").find("single-layer"), std::string::npos);
     EXPECT_EQ(reason(p, "collision"), "scheme.collision = 0");
     EXPECT_EQ(reason(p, "gradient_correction"), "scheme.gradient_correction: none");
-    c.gradient_correction = true;
-    const Pipeline corrected = describe_pipeline(c);
-    each_stage_once(corrected);
-    EXPECT_TRUE(runs(corrected, "gradient_correction"));
-    const auto at = std::find(corrected.stages.begin(), corrected.stages.end(), "corrector");
-    ASSERT_NE(at, corrected.stages.end());
-    EXPECT_EQ(*(at + 1), "gradient_correction") << "right after the corrector's gradient";
     EXPECT_EQ(reason(p, "surface_value"), "scheme.surface_depth = 0");
-    c.surface_value = true;
-    const Pipeline valued = describe_pipeline(c);
-    each_stage_once(valued);
-    EXPECT_TRUE(runs(valued, "surface_value"));
-    const auto setup = std::find(valued.stages.begin(), valued.stages.end(), "ppe_setup");
-    ASSERT_NE(setup, valued.stages.end());
-    EXPECT_EQ(*(setup + 1), "surface_value") << "part of the PPE's set-up, before the solve";
+    c.gradient_correction = c.surface_value = true;
+    const Pipeline both = describe_pipeline(c);
+    each_stage_once(both);
+    EXPECT_EQ(next_stage(both, "corrector"), "gradient_correction")
+        << "right after the corrector's gradient";
+    EXPECT_EQ(timer_of(both, "gradient_correction"), "corrector");
+    EXPECT_EQ(next_stage(both, "ppe_setup"), "surface_value")
+        << "part of the PPE's set-up, before the solve";
+    EXPECT_EQ(timer_of(both, "surface_value"), "ppe_setup");
 }
 
 TEST(Pipeline, KeptDryWallRowsAndTheEquationOfState)
